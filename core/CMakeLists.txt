@@ -30,7 +30,8 @@ add_library(saltbed_core
   src/section.cpp
   src/section_study.cpp
   src/shields.cpp
-  src/table1.cpp)
+  src/table1.cpp
+  src/trajectory_stepper.cpp)
 add_library(saltbed::core ALIAS saltbed_core)
 
 target_include_directories(saltbed_core

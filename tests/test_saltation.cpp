@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "saltbed/saltation.hpp"
+#include "saltbed/error.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/trajectory_stepper.hpp"
 
 namespace saltbed {
 namespace {
@@ -245,6 +247,40 @@ TEST(Saltation, GoldenHashOfASeededEnsemble) {
     }
   }
   EXPECT_EQ(hash, 0x78cd75f8f4d48c90ULL) << std::hex << hash;
+}
+
+TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
+  // A copy taken mid-flight (section, Basset history, step size and all)
+  // and advanced by the same calls as the original stays equal to it.
+  Scene scene = default_scene();
+  scene.effects.basset = true;
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  TrajectoryStepper original(setup, model, 0);
+  SaltationObserver quiet;
+  for (int k = 0; k < 137; ++k) original.advance(quiet);
+  TrajectoryStepper copy = original;
+  EXPECT_TRUE(copy.same_state(original));
+  for (int k = 0; k < 400; ++k) {
+    const StepEvent a = original.advance(quiet);
+    const StepEvent b = copy.advance(quiet);
+    ASSERT_EQ(a, b) << k;
+  }
+  EXPECT_TRUE(copy.same_state(original));
+  EXPECT_GT(original.hop().hop, 3u);
+  // One more step on one of them breaks the equality.
+  original.advance(quiet);
+  EXPECT_FALSE(copy.same_state(original));
+}
+
+TEST(TrajectoryStepper, RebindIsOnlyAllowedAtATakeOff) {
+  const Scene scene = default_scene();
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  TrajectoryStepper stepper(setup, model, 0);
+  SaltationObserver quiet;
+  stepper.advance(quiet);
+  EXPECT_THROW(stepper.rebind(setup, model), InputError);
 }
 
 }  // namespace

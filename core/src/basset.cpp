@@ -158,4 +158,18 @@ double BassetHistory::tail_kernel(double s) const {
   return sum;
 }
 
+bool BassetHistory::same_state(const BassetHistory& other) const {
+  if (points_.size() != other.points_.size() || first_ != other.first_ ||
+      t_ref_ != other.t_ref_ || tail_empty_ != other.tail_empty_) {
+    return false;
+  }
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (points_[i].t != other.points_[i].t || points_[i].u != other.points_[i].u) return false;
+  }
+  for (int k = 0; k < kTailModes; ++k) {
+    if (mode_[k] != other.mode_[k]) return false;
+  }
+  return true;
+}
+
 }  // namespace saltbed

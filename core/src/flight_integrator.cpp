@@ -43,6 +43,10 @@ FlightStep make_step(double t0, double t1, const FlightState& s0, const FlightRa
 class ExplicitEuler final : public FlightIntegrator {
  public:
   ExplicitEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<ExplicitEuler>(*this);
+  }
+  double next_step() const override { return dt_; }
   FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
                      const BassetHistory* history) override {
     const double h = std::min(dt_, max_dt);
@@ -59,6 +63,10 @@ class ExplicitEuler final : public FlightIntegrator {
 class RungeKutta4 final : public FlightIntegrator {
  public:
   RungeKutta4(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<RungeKutta4>(*this);
+  }
+  double next_step() const override { return dt_; }
   FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
                      const BassetHistory* history) override {
     const double h = std::min(dt_, max_dt);
@@ -83,6 +91,10 @@ class RungeKutta4 final : public FlightIntegrator {
 class ExponentialEuler final : public FlightIntegrator {
  public:
   ExponentialEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<ExponentialEuler>(*this);
+  }
+  double next_step() const override { return dt_; }
   FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
                      const BassetHistory* history) override {
     const double h = std::min(dt_, max_dt);
@@ -129,6 +141,10 @@ class DormandPrince final : public FlightIntegrator {
   }
 
   void restart() override { h_ = initial_step_; }
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<DormandPrince>(*this);
+  }
+  double next_step() const override { return h_; }
 
   FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
                      const BassetHistory* history) override {

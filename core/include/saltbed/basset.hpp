@@ -88,6 +88,8 @@ class BassetHistory {
   const BassetOptions& options() const { return options_; }
   // The tail kernel sum_k w_k exp(-lambda_k s) at s (s^-1/2), for tests.
   double tail_kernel(double s) const;
+  // Exact equality of the stored history (bitwise on doubles).
+  bool same_state(const BassetHistory& other) const;
 
  private:
   struct Point {

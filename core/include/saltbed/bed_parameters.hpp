@@ -33,6 +33,7 @@ struct BedParameters {
   // parameters cannot produce a dense bed of spheres all seen from above.
   std::uint64_t max_draws_per_sphere = 100000;
 
+  bool operator==(const BedParameters&) const = default;
   double mean_radius() const { return 0.5 * mean_diameter; }
   double radius_sd() const { return sigma_r * mean_radius(); }
   double elevation_sd() const { return elevation_sd_ratio * mean_diameter; }

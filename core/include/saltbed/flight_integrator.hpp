@@ -25,6 +25,12 @@ class FlightIntegrator {
   // Forget what was learnt about the step size (after an impact, where the
   // rate jumps).
   virtual void restart() {}
+  // A copy bound to the same model, in the same state (the explorer's
+  // checkpoints).
+  virtual std::unique_ptr<FlightIntegrator> clone() const = 0;
+  // The step the next advance() tries first (s): the whole state of the
+  // integrator that shapes its future steps.
+  virtual double next_step() const = 0;
   // Steps rejected by error control so far.
   std::uint64_t rejected_steps() const { return rejected_; }
 

@@ -77,7 +77,8 @@ struct HopRecord {
   double duration = 0.0;       // s
   HopOutcome outcome = HopOutcome::Impact;
   std::uint64_t steps = 0;        // integrator steps of the hop
-  std::uint64_t evaluations = 0;  // force evaluations of the hop
+  // Force evaluations of the hop, the rate at its start included.
+  std::uint64_t evaluations = 0;
   double length() const { return x_end - x_start; }
   double mean_velocity() const { return duration > 0.0 ? length() / duration : 0.0; }
 };
@@ -107,6 +108,10 @@ class SaltationSetup {
  public:
   // Validates the scene and computes l (Table 1's estimate for its sigma_r).
   explicit SaltationSetup(const Scene& scene, const SaltationLimits& limits = {});
+  // The same, reusing l from `same_bed`, whose scene has the same bed and
+  // seed (an edit of the flow, the grain's flight or the numerics); throws
+  // InputError otherwise.
+  SaltationSetup(const Scene& scene, const SaltationSetup& same_bed);
 
   const Scene& scene() const { return scene_; }
   const SaltationLimits& limits() const { return limits_; }
@@ -116,6 +121,8 @@ class SaltationSetup {
   double rest_speed() const { return rest_speed_; }
 
  private:
+  SaltationSetup(const Scene& scene, const SaltationLimits& limits, double segment_length);
+
   Scene scene_;
   SaltationLimits limits_;
   SectionParameters section_;
@@ -132,7 +139,9 @@ struct TrajectoryResult {
   std::uint64_t evaluations = 0;
 };
 
-// Runs trajectory `index` of the scene with `model` (one model per thread).
+// Runs trajectory `index` of the scene with `model` (one model per thread)
+// to its end: a TrajectoryStepper (trajectory_stepper.hpp) advanced until
+// it ends.
 TrajectoryResult simulate_trajectory(const SaltationSetup& setup, const FlightModel& model,
                                      std::uint64_t index, SaltationObserver& observer);
 

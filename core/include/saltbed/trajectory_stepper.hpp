@@ -1,0 +1,99 @@
+#pragma once
+// One trajectory as a resumable state machine: the hop loop of
+// saltation.hpp taken one integrator step at a time.
+//
+// simulate_trajectory() runs a stepper to its end; the explorer advances
+// one step per call, copies the stepper to keep checkpoints and copies a
+// checkpoint back to step backwards. A copy holds the whole changing state
+// (time, grain, rate, section with its random stream, Basset history,
+// integrator step size), so a copy advanced by the same calls gives the
+// same bits as the original: stepping back is a rebuild, not an
+// approximation (the configuration/state split of MuJoCo's mjModel and
+// mjData).
+//
+// The stepper refers to its SaltationSetup and FlightModel, which must
+// outlive it and every copy of it.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "saltbed/basset.hpp"
+#include "saltbed/flight_integrator.hpp"
+#include "saltbed/flight_model.hpp"
+#include "saltbed/saltation.hpp"
+#include "saltbed/section.hpp"
+
+namespace saltbed {
+
+// What one call of TrajectoryStepper::advance did.
+enum class StepEvent {
+  Flight,  // an integrator step without an impact
+  Impact,  // a step that ended in an impact: a hop ended and the next began
+  End,     // the trajectory ended (after its hops, or with another outcome)
+};
+
+class TrajectoryStepper {
+ public:
+  // Trajectory `index` of the setup's scene at its start state.
+  TrajectoryStepper(const SaltationSetup& setup, const FlightModel& model, std::uint64_t index);
+  TrajectoryStepper(const TrajectoryStepper& other);
+  TrajectoryStepper& operator=(const TrajectoryStepper& other);
+  TrajectoryStepper(TrajectoryStepper&&) noexcept = default;
+  TrajectoryStepper& operator=(TrajectoryStepper&&) noexcept = default;
+  ~TrajectoryStepper();
+
+  // One integrator step (or the end of the trajectory), reported to the
+  // observer as simulate_trajectory reports it. After End, does nothing.
+  StepEvent advance(SaltationObserver& observer);
+
+  // Continue with another setup and model (a scene edited between hops):
+  // keeps time, grain state and section; a new integrator starts from its
+  // initial step, and the Basset history is kept, started or dropped as
+  // the new scene's effects ask. Only valid at the start of a hop (no step
+  // taken in it yet), where the section still belongs to the same bed: the
+  // caller keeps the bed and the grain size unchanged.
+  void rebind(const SaltationSetup& setup, const FlightModel& model);
+
+  bool finished() const { return finished_; }
+  const TrajectoryResult& result() const { return result_; }
+  const SaltationSetup& setup() const { return *setup_; }
+  const FlightModel& model() const { return *model_; }
+  std::uint64_t index() const { return index_; }
+
+  double time() const { return t_; }  // s
+  const FlightState& state() const { return state_; }
+  // The hop in progress (its record so far: start, steps, apex).
+  const HopRecord& hop() const { return hop_; }
+  // The step path of the most recent step (none before the first step of a
+  // hop); its end is state() unless the step ended in an impact.
+  const std::optional<StepPath>& last_step() const { return last_step_; }
+  const std::optional<Section>& section() const { return section_; }
+  std::uint64_t sections_built() const { return sections_built_; }
+
+  // Exact equality of the whole changing state (bitwise on doubles).
+  bool same_state(const TrajectoryStepper& other) const;
+
+ private:
+  StepEvent finish(HopOutcome outcome, std::string message, SaltationObserver& observer);
+  void start_hop(std::uint64_t number);
+
+  const SaltationSetup* setup_;
+  const FlightModel* model_;
+  std::uint64_t index_;
+  std::unique_ptr<FlightIntegrator> integrator_;
+  std::unique_ptr<BassetHistory> history_;
+
+  double t_ = 0.0;
+  FlightState state_;
+  FlightRate rate_;
+  std::optional<Section> section_;
+  std::optional<StepPath> last_step_;
+  std::uint64_t sections_built_ = 0;
+  std::uint64_t short_hops_ = 0;
+  HopRecord hop_;
+  TrajectoryResult result_;
+  bool finished_ = false;
+};
+
+}  // namespace saltbed
