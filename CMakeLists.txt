@@ -12,6 +12,8 @@ option(SALTBED_BUILD_TESTS "Build the GoogleTest suite (run by ctest)" ${SALTBED
 option(SALTBED_BUILD_BENCH "Build the Google Benchmark programs in bench/" ${SALTBED_IS_TOP_LEVEL})
 option(SALTBED_BUILD_RENDER "Build the Cairo figure module in render/ (needs Cairo and FreeType)"
        ${SALTBED_IS_TOP_LEVEL})
+option(SALTBED_BUILD_VIEWER "Build the ImGui explorer in viewer/ (needs ImGui, GLFW, OSMesa)"
+       ${SALTBED_IS_TOP_LEVEL})
 option(SALTBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SALTBED_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
@@ -31,8 +33,14 @@ add_subdirectory(core)
 if(SALTBED_BUILD_RENDER)
   add_subdirectory(render)
 endif()
-# viewer/ (the ImGui explorer) gets its SALTBED_BUILD_VIEWER option with its
-# first code.
+# The explorer draws through render's Canvas.
+if(SALTBED_BUILD_VIEWER)
+  if(NOT SALTBED_BUILD_RENDER)
+    message(FATAL_ERROR "SALTBED_BUILD_VIEWER needs SALTBED_BUILD_RENDER: the explorer draws "
+                        "through render/. Turn render on or configure with -DSALTBED_BUILD_VIEWER=OFF.")
+  endif()
+  add_subdirectory(viewer)
+endif()
 if(SALTBED_BUILD_CLI)
   add_subdirectory(cli)
 endif()

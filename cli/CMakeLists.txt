@@ -3,18 +3,24 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# The rows of hops.csv and collisions.csv and atomic output files, shared
+# with the explorer's CSV export.
+add_library(saltbed_run_rows STATIC output_file.cpp run_rows.cpp)
+add_library(saltbed::run_rows ALIAS saltbed_run_rows)
+target_include_directories(saltbed_run_rows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(saltbed_run_rows PUBLIC saltbed::core nlohmann_json::nlohmann_json
+                      PRIVATE saltbed::compile_options)
+
 add_executable(saltbed
   main.cpp
   bed_command.cpp
   bed_json.cpp
   collide_command.cpp
-  output_file.cpp
   run_command.cpp
-  run_rows.cpp
   section_command.cpp
   section_study_command.cpp
   table1_command.cpp)
-target_link_libraries(saltbed PRIVATE saltbed::core saltbed::compile_options
+target_link_libraries(saltbed PRIVATE saltbed::core saltbed::run_rows saltbed::compile_options
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The figures command exists when the render module is built.
 if(SALTBED_BUILD_RENDER)
@@ -25,3 +31,9 @@ if(SALTBED_BUILD_RENDER)
 endif()
 # The program sits at the top of the build tree, where the README calls it.
 set_target_properties(saltbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The view command exists when the explorer is built.
+if(SALTBED_BUILD_VIEWER)
+  target_sources(saltbed PRIVATE view_command.cpp)
+  target_link_libraries(saltbed PRIVATE saltbed::viewer_app)
+  target_compile_definitions(saltbed PRIVATE SALTBED_HAVE_VIEWER)
+endif()

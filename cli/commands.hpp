@@ -15,5 +15,6 @@ void add_run_command(CLI::App& app);
 void add_section_command(CLI::App& app);
 void add_section_study_command(CLI::App& app);
 void add_table1_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace saltbed::cli

@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   saltbed::cli::add_section_command(app);
   saltbed::cli::add_section_study_command(app);
   saltbed::cli::add_table1_command(app);
+#ifdef SALTBED_HAVE_VIEWER
+  saltbed::cli::add_view_command(app);
+#endif
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@ add_library(saltbed_render
   src/canvas.cpp
   src/figures.cpp
   src/image_compare.cpp
+  src/png_image.cpp
   src/figures/fig1_elevation.cpp
   src/figures/fig2_collision.cpp
   src/figures/fig3_simple_bed.cpp

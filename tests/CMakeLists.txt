@@ -48,3 +48,66 @@ if(SALTBED_BUILD_CLI)
            -DSALTBED_HAVE_RENDER=${SALTBED_BUILD_RENDER}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 endif()
+
+# The explorer's GL layer: headless OSMesa frames checked pixel by pixel, and
+# a windowed smoke test that runs only with a display (xvfb-run -a ctest).
+if(SALTBED_BUILD_VIEWER)
+  # The PNG round trip reads the file back through Cairo itself.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SALTBED_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
+  add_executable(saltbed_viewer_gl_tests test_viewer_gl.cpp)
+  target_link_libraries(saltbed_viewer_gl_tests PRIVATE saltbed::viewer_gl saltbed::compile_options
+                        PkgConfig::SALTBED_TEST_CAIRO GTest::gtest GTest::gtest_main)
+  target_compile_definitions(saltbed_viewer_gl_tests PRIVATE
+    SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    SALTBED_VIEWER_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_gl")
+  gtest_discover_tests(saltbed_viewer_gl_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# The explorer: its model without GL (session, script, exports), its
+# headless screenshots against the baselines, and `saltbed view` end to end,
+# in the real window under Xvfb too.
+if(SALTBED_BUILD_VIEWER)
+  add_executable(saltbed_explorer_tests test_explorer_session.cpp test_explorer_script.cpp)
+  target_link_libraries(saltbed_explorer_tests PRIVATE saltbed::explorer saltbed::compile_options
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(saltbed_explorer_tests PRIVATE
+    SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  gtest_discover_tests(saltbed_explorer_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(saltbed_viewer_tests test_viewer_headless.cpp)
+  target_link_libraries(saltbed_viewer_tests PRIVATE saltbed::viewer_app saltbed::compile_options
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(saltbed_viewer_tests PRIVATE
+    SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    SALTBED_VIEWER_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/viewer"
+    SALTBED_VIEWER_GOLDEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_golden")
+  gtest_discover_tests(saltbed_viewer_tests DISCOVERY_TIMEOUT 60)
+
+  # The baselines of the viewer's golden tests, rewritten only on purpose.
+  set(viewer_scripts collision numerics history)
+  set(update_commands)
+  foreach(name ${viewer_scripts})
+    list(APPEND update_commands
+         COMMAND saltbed view ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml --headless
+                 --frozen-clock --script ${CMAKE_CURRENT_SOURCE_DIR}/viewer/${name}.txt
+                 --screenshot ${PROJECT_SOURCE_DIR}/assets/golden/viewer/${name}.png)
+  endforeach()
+  add_custom_target(update_viewer_golden ${update_commands}
+                    COMMENT "Rewriting the explorer's golden screenshots in assets/golden/viewer/"
+                    VERBATIM)
+
+  if(SALTBED_BUILD_CLI)
+    # The windowed smoke test needs Xvfb (deps/debian-packages.txt).
+    find_program(SALTBED_XVFB_RUN xvfb-run REQUIRED
+                 DOC "xvfb-run (Debian: xvfb), for the explorer's windowed smoke test")
+    # The GL layer's window tests skip without a display: run them under Xvfb.
+    add_test(NAME viewer_gl_window_under_xvfb
+             COMMAND ${SALTBED_XVFB_RUN} -a $<TARGET_FILE:saltbed_viewer_gl_tests>
+                     --gtest_filter=Window.*)
+    add_test(NAME viewer_cli COMMAND ${CMAKE_COMMAND}
+             -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cli_work
+             -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes -DXVFB_RUN=${SALTBED_XVFB_RUN}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_cli_test.cmake)
+  endif()
+endif()

@@ -1,0 +1,236 @@
+// The explorer's session (viewer/explorer/session.hpp): the cursor shows the
+// engine's own states, stepping back rebuilds them bit for bit, and edits
+// keep the hops before the cursor.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "saltbed/error.hpp"
+#include "saltbed/scene_file.hpp"
+#include "saltbed/trajectory_stepper.hpp"
+#include "explorer/session.hpp"
+
+namespace saltbed::explorer {
+namespace {
+
+Scene default_scene() { return load_scene(SALTBED_ASSETS_DIR "/scenes/default.toml"); }
+
+struct EngineRun final : SaltationObserver {
+  std::vector<HopRecord> hops;
+  std::vector<ImpactRecord> impacts;
+  void on_hop(const HopRecord& h) override { hops.push_back(h); }
+  void on_impact(const ImpactRecord& i) override { impacts.push_back(i); }
+};
+
+EngineRun engine_run(Scene scene, std::uint64_t hops) {
+  scene.run.hops = hops;
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  EngineRun run;
+  simulate_trajectory(setup, model, 0, run);
+  return run;
+}
+
+TEST(ExplorerSession, ThirdCollisionIsTheEnginesThird) {
+  const Scene scene = default_scene();
+  const EngineRun engine = engine_run(scene, 10);
+  ASSERT_GE(engine.impacts.size(), 3u);
+  Session session(scene);
+  ASSERT_TRUE(session.next_collision(3)) << session.message();
+  ASSERT_TRUE(session.selected_impact().has_value());
+  EXPECT_EQ(*session.selected_impact(), 2u);
+  const ImpactRecord& shown = session.history().impacts[*session.selected_impact()].record;
+  const ImpactRecord& third = engine.impacts[2];
+  EXPECT_EQ(shown.collision.impact.alpha, third.collision.impact.alpha);  // same bits
+  EXPECT_EQ(shown.collision.bed.x, third.collision.bed.x);
+  EXPECT_EQ(shown.collision.bed.y, third.collision.bed.y);
+  EXPECT_EQ(shown.collision.bed.r, third.collision.bed.r);
+  // The cursor sits just after that impact: the grain leaves with its
+  // after-velocity.
+  EXPECT_EQ(session.cursor().state().velocity, third.collision.impact.velocity_after);
+  EXPECT_EQ(session.cursor().hop().hop, 3u);
+  EXPECT_EQ(session.cursor().hop().steps, 0u);
+}
+
+TEST(ExplorerSession, HistoryHoldsTheEnginesHops) {
+  const Scene scene = default_scene();
+  const EngineRun engine = engine_run(scene, 40);
+  Session session(scene);
+  ASSERT_TRUE(session.go_to_hop(40)) << session.message();
+  for (std::size_t k = 0; k < 40; ++k) {
+    const HopRecord& a = session.history().hops[k].record;
+    const HopRecord& b = engine.hops[k];
+    EXPECT_EQ(a.x_start, b.x_start) << k;
+    EXPECT_EQ(a.x_end, b.x_end) << k;
+    EXPECT_EQ(a.apex_y, b.apex_y) << k;
+    EXPECT_EQ(a.steps, b.steps) << k;
+    EXPECT_EQ(a.evaluations, b.evaluations) << k;
+  }
+  // Every impact's bed sphere is among the spheres the history kept for the
+  // drawing.
+  for (const ImpactTrack& impact : session.history().impacts) {
+    const SectionTrack& section = session.history().sections[impact.section];
+    bool found = false;
+    for (const Sphere& s : section.spheres) found |= s.x == impact.record.collision.bed.x;
+    EXPECT_TRUE(found) << "impact at position " << impact.position;
+  }
+}
+
+// Steps forward past several checkpoints and back again: the state must be
+// the same bits, and the future from it the same future.
+void expect_round_trip(const Scene& scene, std::int64_t first, std::int64_t span) {
+  Session session(scene);
+  ASSERT_TRUE(session.step(first)) << session.message();
+  const TrajectoryStepper before = session.cursor();
+  ASSERT_TRUE(session.step(span)) << session.message();
+  ASSERT_TRUE(session.step(-span)) << session.message();
+  EXPECT_EQ(session.position(), static_cast<std::uint64_t>(first));
+  EXPECT_TRUE(session.cursor().same_state(before));
+  // The same future: 300 more steps from both.
+  TrajectoryStepper replay = before;
+  SaltationObserver quiet;
+  for (int k = 0; k < 300; ++k) replay.advance(quiet);
+  ASSERT_TRUE(session.step(300));
+  EXPECT_TRUE(session.cursor().same_state(replay));
+}
+
+TEST(ExplorerSession, SteppingForwardAndBackReturnsTheIdenticalState) {
+  expect_round_trip(default_scene(), 37, 3 * static_cast<std::int64_t>(kCheckpointSteps) + 11);
+}
+
+TEST(ExplorerSession, RoundTripHoldsWithBassetHistoryAndFixedSteps) {
+  Scene scene = default_scene();
+  scene.effects.basset = true;
+  scene.effects.magnus = true;
+  scene.effects.rotation = true;
+  expect_round_trip(scene, 101, 1500);
+  scene.numerics.integrator = IntegratorKind::RungeKutta4;
+  scene.numerics.step = 2e-4;
+  scene.numerics.contact = ContactDetection::EndOfStep;
+  expect_round_trip(scene, 5, 2000);
+}
+
+TEST(ExplorerSession, PreviousCollisionCountsBackFromTheCursor) {
+  Session session(default_scene());
+  ASSERT_TRUE(session.next_collision(5));
+  EXPECT_EQ(session.selected_impact(), 4u);
+  ASSERT_TRUE(session.previous_collision(2));
+  EXPECT_EQ(session.selected_impact(), 2u);
+  // Mid-hop, the previous collision is the one the hop started from.
+  ASSERT_TRUE(session.step(3));
+  ASSERT_TRUE(session.previous_collision(1));
+  EXPECT_EQ(session.selected_impact(), 2u);
+  EXPECT_EQ(session.position(), session.history().impacts[2].position);
+  EXPECT_FALSE(session.previous_collision(10));
+  EXPECT_EQ(session.position(), 0u);
+  EXPECT_FALSE(session.message().empty());
+}
+
+TEST(ExplorerSession, AnEditKeepsTheHopsBeforeTheCursor) {
+  const Scene scene = default_scene();
+  Session session(scene);
+  ASSERT_TRUE(session.go_to_hop(12));
+  ASSERT_TRUE(session.step(4));  // mid-hop: the edit starts at the hop's take-off
+  const std::vector<HopTrack> kept(session.history().hops.begin(),
+                                   session.history().hops.begin() + 12);
+  const HopRecord old_hop12 = session.history().hops[12].record;
+  session.set("collision.restitution", "0.4");
+  EXPECT_EQ(session.segment_count(), 2u);
+  EXPECT_EQ(session.cursor().hop().hop, 12u);
+  EXPECT_EQ(session.cursor().hop().steps, 0u);
+  ASSERT_TRUE(session.go_to_hop(20)) << session.message();
+  for (std::size_t k = 0; k < 12; ++k) {
+    EXPECT_EQ(session.history().hops[k].record.x_end, kept[k].record.x_end) << k;
+  }
+  // Hop 12 takes off where it did; its impact uses the new restitution.
+  const HopTrack& hop12 = session.history().hops[12];
+  EXPECT_EQ(hop12.record.x_start, old_hop12.x_start);
+  const ImpactRecord& impact = session.history().impacts[*hop12.impact].record;
+  EXPECT_DOUBLE_EQ(impact.collision.impact.v_n_after, -0.4 * impact.collision.impact.v_n_before);
+  // Stepping back into the first segment still rebuilds its states.
+  ASSERT_TRUE(session.go_to_hop(5));
+  EXPECT_EQ(session.cursor().state().position.x(), kept[5].record.x_start);
+}
+
+TEST(ExplorerSession, ABedEditRestartsTheTrajectoryAtTheSameHop) {
+  Session session(default_scene());
+  ASSERT_TRUE(session.go_to_hop(8));
+  session.set("bed.sigma_r", "0.2");
+  EXPECT_EQ(session.segment_count(), 1u);
+  EXPECT_EQ(session.cursor().hop().hop, 8u);
+  Scene narrow = default_scene();
+  narrow.bed.sigma_r = 0.2;
+  const EngineRun engine = engine_run(narrow, 10);
+  EXPECT_EQ(session.cursor().state().position.x(), engine.hops[7].x_end);
+}
+
+TEST(ExplorerSession, ARefusedEditChangesNothing) {
+  Session session(default_scene());
+  ASSERT_TRUE(session.go_to_hop(3));
+  const TrajectoryStepper before = session.cursor();
+  EXPECT_THROW(session.set("collision.restitution", "1.5"), InputError);
+  EXPECT_THROW(session.set("no.such_key", "1"), InputError);
+  EXPECT_THROW(session.toggle_effect("gravity"), InputError);
+  EXPECT_TRUE(session.cursor().same_state(before));
+  EXPECT_EQ(session.segment_count(), 1u);
+}
+
+TEST(ExplorerSession, ToggleFlipsAnEffectFromTheCurrentHop) {
+  Session session(default_scene());
+  ASSERT_TRUE(session.go_to_hop(2));
+  EXPECT_FALSE(session.scene().effects.magnus);
+  session.toggle_effect("magnus");
+  EXPECT_TRUE(session.scene().effects.magnus);
+  session.toggle_effect("magnus");
+  EXPECT_FALSE(session.scene().effects.magnus);
+}
+
+TEST(ExplorerSession, PlayAdvancesSimulatedTime) {
+  Session session(default_scene());
+  ASSERT_TRUE(session.advance_time(0.05));
+  EXPECT_GE(session.cursor().time(), 0.05);
+  // The same position reached by steps is the same state.
+  const TrajectoryStepper played = session.cursor();
+  Session stepped(default_scene());
+  ASSERT_TRUE(stepped.go_to(session.position()));
+  EXPECT_EQ(stepped.cursor().state().position, played.state().position);
+}
+
+TEST(ExplorerSession, TheReferenceBoundsTheDefaultNumericsError) {
+  Scene scene = default_scene();
+  Session session(scene);
+  ASSERT_TRUE(session.go_to_hop(3));
+  const ReferenceComparison& fine = session.reference_comparison();
+  ASSERT_TRUE(fine.compared) << fine.message;
+  const double D = scene.particle.diameter;
+  // Tolerance 1e-6 per step: a hop is good to far better than 1e-3 D.
+  EXPECT_LT(fine.length_error, 1e-3 * D);
+  EXPECT_LT(fine.apex_error, 1e-3 * D);
+  EXPECT_TRUE(fine.same_sphere);
+  const double fine_error = fine.length_error;
+  // Explicit Euler with 1 ms steps is far worse on the same hop.
+  scene.numerics.integrator = IntegratorKind::ExplicitEuler;
+  scene.numerics.step = 1e-3;
+  Session coarse(scene);
+  ASSERT_TRUE(coarse.go_to_hop(3));
+  const ReferenceComparison& rough = coarse.reference_comparison();
+  ASSERT_TRUE(rough.compared) << rough.message;
+  EXPECT_GT(rough.length_error, 10.0 * fine_error);
+}
+
+TEST(ExplorerSession, TheHopLimitEndsTheTrajectoryWithAMessage) {
+  SessionLimits limits;
+  limits.max_hops = 5;
+  Session session(default_scene(), 0, limits);
+  ASSERT_TRUE(session.go_to_hop(5)) << session.message();
+  EXPECT_FALSE(session.next_collision(3));
+  EXPECT_NE(session.message().find("max_hops"), std::string::npos) << session.message();
+  EXPECT_FALSE(session.go_to_hop(50));
+  EXPECT_TRUE(session.frontier_finished());
+  EXPECT_EQ(session.history().hops.size(), 6u);  // hops 0..5
+}
+
+}  // namespace
+}  // namespace saltbed::explorer

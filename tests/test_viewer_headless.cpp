@@ -1,0 +1,111 @@
+// The explorer headless (OSMesa): scripted sessions whose screenshots of
+// the whole window, panels included, are compared with the baselines in
+// assets/golden/viewer/, and checks that the comparison sees a missing
+// layer and a view moved by a few pixels.
+//
+// GL frames from llvmpipe differ by a few levels between CPUs (its
+// rasteriser's vector width changes the rounding of antialiased edges), so
+// the comparison allows kChannelTolerance levels per channel on
+// kMaxDifferingShare of the pixels, no more: a moved sphere changes a few
+// hundred edge pixels by far more than that, a missing arrow as many.
+// Baselines are rewritten only on purpose, with
+//   cmake --build build --target update_viewer_golden
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/run_viewer.hpp"
+#include "saltbed/render/image_compare.hpp"
+
+namespace saltbed::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Levels of 255 a channel may differ by: llvmpipe's antialiasing rounding.
+constexpr int kChannelTolerance = 32;
+// Share of pixels that may differ by more: 92 pixels of a 1280x720 frame,
+// fewer than the edge of one bed sphere at the scripts' zoom.
+constexpr double kMaxDifferingShare = 1e-4;
+
+const fs::path kWork = SALTBED_VIEWER_GOLDEN_WORK_DIR;
+
+// The screenshot of script `name`, with `extra_commands` appended when given
+// (then named name-variant, so that tests running in parallel do not share
+// files).
+fs::path screenshot(const std::string& name, const std::string& extra_commands = {},
+                    const std::string& variant = {}) {
+  const fs::path source = fs::path(SALTBED_VIEWER_SCRIPTS_DIR) / (name + ".txt");
+  fs::create_directories(kWork);
+  fs::path script = source;
+  std::string suffix;
+  if (!extra_commands.empty()) {
+    // The scripted session plus a change, as its own script.
+    std::ifstream in(source);
+    std::stringstream text;
+    text << in.rdbuf() << '\n' << extra_commands << '\n';
+    suffix = "-" + variant;
+    script = kWork / (name + suffix + ".txt");
+    std::ofstream(script) << text.str();
+  }
+  ViewOptions options;
+  options.scene = SALTBED_ASSETS_DIR "/scenes/default.toml";
+  options.assets = SALTBED_ASSETS_DIR;
+  options.headless = true;
+  options.frozen_clock = true;
+  options.script = script;
+  options.screenshot = kWork / (name + suffix + ".png");
+  run_viewer(options);
+  return options.screenshot;
+}
+
+render::ImageComparison against_golden(const fs::path& actual, const std::string& name) {
+  const fs::path golden = fs::path(SALTBED_ASSETS_DIR) / "golden" / "viewer" / (name + ".png");
+  const render::ImageTolerance tolerance{kChannelTolerance, kMaxDifferingShare};
+  return render::compare_png(actual.string(), golden.string(), tolerance,
+                             (kWork / (actual.stem().string() + "-diff.png")).string());
+}
+
+class ViewerGolden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ViewerGolden, MatchesItsBaseline) {
+  const std::string name = GetParam();
+  const fs::path actual = screenshot(name);
+  const render::ImageComparison c = against_golden(actual, name);
+  EXPECT_TRUE(c.matches({kChannelTolerance, kMaxDifferingShare}))
+      << name << ": " << c.describe() << "\n  actual: " << actual.string()
+      << "\n  diff:   " << (kWork / (name + "-diff.png")).string()
+      << "\n  (if the change is intended: cmake --build build --target update_viewer_golden)";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scripts, ViewerGolden,
+                         ::testing::Values("collision", "numerics", "history"));
+
+TEST(ViewerGoldenSensitivity, AMissingArrowLayerFails) {
+  const fs::path actual = screenshot("collision", "layer velocity off", "no-arrows");
+  const render::ImageComparison c = against_golden(actual, "collision");
+  ASSERT_TRUE(c.loaded && c.same_size) << c.describe();
+  EXPECT_FALSE(c.matches({kChannelTolerance, kMaxDifferingShare})) << c.describe();
+}
+
+TEST(ViewerGoldenSensitivity, AViewMovedByThreePixelsFails) {
+  // 0.025 D at 130 px/D: every sphere moves by 3.3 pixels.
+  const fs::path actual = screenshot("collision", "pan 0.025 0", "moved");
+  const render::ImageComparison c = against_golden(actual, "collision");
+  ASSERT_TRUE(c.loaded && c.same_size) << c.describe();
+  EXPECT_FALSE(c.matches({kChannelTolerance, kMaxDifferingShare})) << c.describe();
+}
+
+TEST(ViewerHeadless, TheSameScriptGivesTheSamePixels) {
+  const fs::path first = screenshot("numerics", "# first", "first");
+  const fs::path second = screenshot("numerics", "# second", "second");
+  const render::ImageComparison c = render::compare_png(second.string(), first.string(), {0, 0.0});
+  EXPECT_TRUE(c.matches({0, 0.0})) << c.describe();
+}
+
+}  // namespace
+}  // namespace saltbed::viewer

@@ -1,0 +1,604 @@
+#include "app/explorer_ui.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+#include "explorer/export.hpp"
+#include "explorer/scene_entries.hpp"
+#include "explorer/view_drawing.hpp"
+#include "gl/imgui_canvas.hpp"
+#include "saltbed/error.hpp"
+
+namespace saltbed::viewer {
+
+using explorer::ExplorerState;
+using explorer::Session;
+
+const Shortcut kShortcuts[] = {
+    {"Space", "play / pause"},
+    {"Right  or  .", "one integrator step"},
+    {"Left  or  ,", "one integrator step back (rebuilt exactly)"},
+    {"N", "next collision"},
+    {"P", "previous collision"},
+    {"Home / End", "start of the trajectory / furthest computed"},
+    {"G", "go to hop (type its number, Enter)"},
+    {"]  /  [", "faster / slower playback (x2)"},
+    {"F", "follow the grain on / off"},
+    {"Z", "zoom to the current hop"},
+    {"drag / wheel", "pan / zoom the view (at the mouse)"},
+    {"1 ... 5", "the panels, in tab order"},
+    {"E", "export the view (PNG)"},
+    {"C", "export the history (CSV)"},
+    {"H  or  F1", "this help"},
+    {"Q  or  Esc", "quit"},
+};
+const std::size_t kShortcutCount = std::size(kShortcuts);
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Bins of the history panel's histograms.
+constexpr int kHistogramBins = 30;
+
+// GLFW's key codes for letters, digits and punctuation are their ASCII
+// codes, and Dear ImGui 1.86's GLFW backend indexes KeysDown by them.
+constexpr int kGlfwKeyF1 = 290;  // GLFW_KEY_F1 (no ImGuiKey for it in 1.86)
+bool pressed(int ascii) { return ImGui::IsKeyPressed(ascii, true); }
+bool pressed_key(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), true); }
+
+void text_row(const char* label, const char* value) {
+  ImGui::TableNextRow();
+  ImGui::TableSetColumnIndex(0);
+  ImGui::TextUnformatted(label);
+  ImGui::TableSetColumnIndex(1);
+  ImGui::TextUnformatted(value);
+}
+
+template <typename... Args>
+void row(const char* label, const char* pattern, Args... args) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, args...);
+  text_row(label, text);
+}
+
+// Counts of `values` in kHistogramBins bins over [lo, hi].
+std::vector<float> histogram(const std::vector<double>& values, double& lo, double& hi) {
+  std::vector<float> bins(kHistogramBins, 0.0f);
+  if (values.empty()) return bins;
+  lo = *std::min_element(values.begin(), values.end());
+  hi = *std::max_element(values.begin(), values.end());
+  if (hi <= lo) hi = lo + 1.0;
+  for (double v : values) {
+    const int k = std::min(kHistogramBins - 1, static_cast<int>((v - lo) / (hi - lo) * kHistogramBins));
+    bins[static_cast<std::size_t>(std::max(0, k))] += 1.0f;
+  }
+  return bins;
+}
+
+void plot(const char* title, const std::vector<double>& values, const char* unit) {
+  double lo = 0.0, hi = 1.0;
+  const std::vector<float> bins = histogram(values, lo, hi);
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  if (!values.empty()) mean /= static_cast<double>(values.size());
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%s: %zu, mean %.3g %s", title, values.size(), mean, unit);
+  ImGui::PlotHistogram(title, bins.data(), kHistogramBins, 0, overlay, 0.0f, FLT_MAX,
+                       ImVec2(ImGui::GetContentRegionAvail().x, 70.0f));
+  ImGui::TextDisabled("%.3g ... %.3g %s", lo, hi, unit);
+}
+
+}  // namespace
+
+ExplorerUi::ExplorerUi(std::string font_file, std::string export_directory)
+    : font_file_(std::move(font_file)), export_directory_(std::move(export_directory)) {}
+
+void ExplorerUi::build(ExplorerState& state, const ImFont& font, float width, float height,
+                       double dt, bool interactive) {
+  // Playback: simulated time runs at `speed` per real second.
+  if (state.playing) {
+    if (!state.session->advance_time(state.speed * dt)) {
+      state.playing = false;
+      state.status = state.session->message();
+      if (!state.status.empty()) state.warn(state.status);
+    }
+  }
+  view_page_ = {0.0, 0.0, std::max(1.0, double(width) - kSidePanelWidth),
+                std::max(1.0, double(height) - kTransportBarHeight)};
+  if (state.camera.follow) {
+    const double D = state.session->scene().particle.diameter;
+    const Eigen::Vector2d p = state.session->cursor().state().position / D;
+    state.camera.keep_in_view(view_page_, p.x(), p.y());
+  }
+  if (interactive) shortcuts(state);
+
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(view_page_.width()),
+                                  static_cast<float>(view_page_.height())));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("view", nullptr,
+               fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  view_area(state, font, interactive);
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(view_page_.height())));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(view_page_.width()), kTransportBarHeight));
+  ImGui::Begin("transport", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+  transport_bar(state);
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(view_page_.width()), 0));
+  ImGui::SetNextWindowSize(ImVec2(kSidePanelWidth, height));
+  ImGui::Begin("saltbed explorer", nullptr, fixed);
+  side_panel(state);
+  ImGui::End();
+}
+
+void ExplorerUi::view_area(ExplorerState& state, const ImFont& font, bool interactive) {
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 size(static_cast<float>(view_page_.width()), static_cast<float>(view_page_.height()));
+  ImDrawList& list = *ImGui::GetWindowDrawList();
+  list.AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32_WHITE);
+  ImGui::InvisibleButton("canvas", size);
+  if (interactive && ImGui::IsItemHovered()) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const render::Point mouse{io.MousePos.x - origin.x, io.MousePos.y - origin.y};
+    if (io.MouseWheel != 0.0f) {
+      state.camera.zoom_at({0, 0, size.x, size.y}, mouse, std::pow(1.2, io.MouseWheel));
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      state.camera.follow = false;
+      state.camera.pan(io.MouseDelta.x, io.MouseDelta.y);
+    }
+    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+      state.fit_current_hop({0, 0, size.x, size.y});
+    }
+  }
+  ImGuiCanvas canvas(list, font, {origin.x, origin.y, origin.x + size.x, origin.y + size.y});
+  explorer::draw_explorer_view(canvas, {0.0, 0.0, size.x, size.y}, *state.session, state.camera,
+                               state.layers);
+}
+
+void ExplorerUi::apply(ExplorerState& state, bool moved) {
+  const std::string& message = state.session->message();
+  state.status = message;
+  if (!moved && !message.empty()) state.warn(message);
+}
+
+void ExplorerUi::transport_bar(ExplorerState& state) {
+  Session& s = *state.session;
+  if (ImGui::Button("|<")) apply(state, s.go_to(0));
+  ImGui::SameLine();
+  if (ImGui::Button("<< collision")) apply(state, s.previous_collision());
+  ImGui::SameLine();
+  if (ImGui::Button("< step")) apply(state, s.step(-1));
+  ImGui::SameLine();
+  if (ImGui::Button(state.playing ? "pause" : "play", ImVec2(60, 0))) state.playing = !state.playing;
+  ImGui::SameLine();
+  if (ImGui::Button("step >")) apply(state, s.step(1));
+  ImGui::SameLine();
+  if (ImGui::Button("collision >>")) apply(state, s.next_collision());
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) apply(state, s.go_to(s.frontier_position()));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  if (!hop_input_active_) hop_input_ = static_cast<long long>(s.cursor().hop().hop);
+  if (focus_hop_input_) {
+    ImGui::SetKeyboardFocusHere();
+    focus_hop_input_ = false;
+  }
+  if (ImGui::InputScalar("hop", ImGuiDataType_S64, &hop_input_, nullptr, nullptr, nullptr,
+                         ImGuiInputTextFlags_EnterReturnsTrue)) {
+    apply(state, s.go_to_hop(static_cast<std::uint64_t>(std::max(0LL, hop_input_))));
+  }
+  hop_input_active_ = ImGui::IsItemActive();
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  float speed = static_cast<float>(state.speed);
+  if (ImGui::SliderFloat("speed", &speed, static_cast<float>(explorer::kMinSpeed),
+                         static_cast<float>(explorer::kMaxSpeed), "%.3g x",
+                         ImGuiSliderFlags_Logarithmic)) {
+    state.speed = std::clamp(double(speed), explorer::kMinSpeed, explorer::kMaxSpeed);
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("follow", &state.camera.follow);
+
+  // The timeline: every computed position.
+  std::uint64_t position = s.position();
+  const std::uint64_t zero = 0, last = s.frontier_position();
+  char overlay[160];
+  std::snprintf(overlay, sizeof overlay, "hop %llu, step %llu   t = %.4f s   (position %llu of %llu)",
+                static_cast<unsigned long long>(s.cursor().hop().hop),
+                static_cast<unsigned long long>(s.cursor().hop().steps), s.cursor().time(),
+                static_cast<unsigned long long>(position), static_cast<unsigned long long>(last));
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderScalar("##timeline", ImGuiDataType_U64, &position, &zero, &last, overlay)) {
+    apply(state, s.go_to(position));
+  }
+  // The status line: the last outcome, warnings in colour.
+  if (!state.status.empty()) {
+    const bool warning = !state.warnings.empty() && state.warnings.back().ends_with(state.status);
+    ImGui::TextColored(warning ? ImVec4(0.75f, 0.25f, 0.0f, 1.0f) : ImVec4(0.2f, 0.2f, 0.2f, 1.0f),
+                       "%s", state.status.c_str());
+  } else {
+    ImGui::TextDisabled("%zu hops and %zu collisions computed; press H for help",
+                        s.history().hops.size(), s.history().impacts.size());
+  }
+}
+
+void ExplorerUi::side_panel(ExplorerState& state) {
+  // A panel chosen by a key or a script line is selected for a couple of
+  // frames (the tab bar applies a selection on the frame after the
+  // request); otherwise the tab the user clicked is the state's.
+  if (state.panel != shown_panel_) select_frames_ = 2;
+  if (ImGui::BeginTabBar("panels")) {
+    const char* titles[] = {"Collision", "Scene", "Numerics", "History", "Help"};
+    for (std::size_t k = 0; k < std::size(explorer::kPanelNames); ++k) {
+      const bool select = select_frames_ > 0 && state.panel == explorer::kPanelNames[k];
+      if (ImGui::BeginTabItem(titles[k], nullptr, select ? ImGuiTabItemFlags_SetSelected : 0)) {
+        if (select_frames_ == 0) state.panel = explorer::kPanelNames[k];
+        switch (k) {
+          case 0: collision_panel(state); break;
+          case 1: scene_panel(state); break;
+          case 2: numerics_panel(state); break;
+          case 3: history_panel(state); break;
+          default: help_panel(); break;
+        }
+        ImGui::EndTabItem();
+      }
+    }
+    ImGui::EndTabBar();
+  }
+  if (select_frames_ > 0) --select_frames_;
+  shown_panel_ = state.panel;
+  if (!state.warnings.empty()) {
+    ImGui::Separator();
+    ImGui::TextColored(ImVec4(0.75f, 0.25f, 0.0f, 1.0f), "Warnings (%zu)", state.warnings.size());
+    const std::size_t first = state.warnings.size() > 4 ? state.warnings.size() - 4 : 0;
+    for (std::size_t k = first; k < state.warnings.size(); ++k) {
+      ImGui::TextWrapped("%s", state.warnings[k].c_str());
+    }
+  }
+}
+
+void ExplorerUi::collision_panel(ExplorerState& state) {
+  Session& s = *state.session;
+  const std::optional<std::size_t> selected = s.selected_impact();
+  const double u = s.segment_at(s.position()).model.shear_velocity();
+  const double D = s.scene().particle.diameter;
+  if (!selected) {
+    ImGui::TextWrapped("No collision yet: press N for the first one.");
+  } else {
+    const explorer::ImpactTrack& track = s.history().impacts[*selected];
+    const CollisionRecord& c = track.record.collision;
+    const ImpactResult& i = c.impact;
+    const explorer::SectionTrack& section = s.history().sections[track.section];
+    ImGui::Text("Collision %zu, ending hop %llu", *selected + 1,
+                static_cast<unsigned long long>(track.record.hop));
+    if (ImGui::BeginTable("collision", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 150.0f);
+      ImGui::TableSetupColumn("value");
+      row("time", "%.6f s", c.time);
+      row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
+      text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eqs. 9)" : "slip (eqs. 10)");
+      row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
+      row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
+      row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
+      row("v before", "(%.4f, %.4f) m/s", c.before.velocity.x(), c.before.velocity.y());
+      row("|v| before", "%.3f u*", c.before.velocity.norm() / u);
+      row("v_n, v_tau before", "%.4f, %.4f m/s", i.v_n_before, i.v_tau_before);
+      row("v_tauC before", "%.4f m/s", i.v_tau_contact_before);
+      row("v after", "(%.4f, %.4f) m/s", i.velocity_after.x(), i.velocity_after.y());
+      row("|v| after", "%.3f u*", i.velocity_after.norm() / u);
+      row("v_n, v_tau after", "%.4f, %.4f m/s", i.v_n_after, i.v_tau_after);
+      row("omega before, after", "%.1f, %.1f rad/s", c.before.omega, i.omega_after);
+      row("I_n, I_tau", "%.3g, %.3g N s", i.normal_impulse, i.tangential_impulse);
+      row("energy after/before", "%.4f", i.energy_before > 0 ? i.energy_after / i.energy_before : 0.0);
+      row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D, c.bed.y / D);
+      row("section", "%llu, built at x = %.2f D", static_cast<unsigned long long>(section.number),
+          section.anchor_x / D);
+      row("start segment l", "%.3f D (eq. 5)",
+          (section.start_segment.hi - section.start_segment.lo) / D);
+      row("penetration", "%.3g D", track.record.penetration / D);
+      ImGui::EndTable();
+    }
+  }
+  ImGui::Separator();
+  ImGui::Text("All collisions (%zu): click one to go there", s.history().impacts.size());
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingFixedFit;
+  if (ImGui::BeginTable("collisions", 6, flags, ImVec2(0, 220))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("#");
+    ImGui::TableSetupColumn("hop");
+    ImGui::TableSetupColumn("x / D");
+    ImGui::TableSetupColumn("alpha");
+    ImGui::TableSetupColumn("mode");
+    ImGui::TableSetupColumn("|v| / u*  in, out");
+    ImGui::TableHeadersRow();
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(s.history().impacts.size()));
+    std::optional<std::uint64_t> go;
+    while (clipper.Step()) {
+      for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+        const explorer::ImpactTrack& t = s.history().impacts[static_cast<std::size_t>(k)];
+        const CollisionRecord& c = t.record.collision;
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        char label[32];
+        std::snprintf(label, sizeof label, "%d", k + 1);
+        if (ImGui::Selectable(label, selected == static_cast<std::size_t>(k),
+                              ImGuiSelectableFlags_SpanAllColumns)) {
+          go = t.position;
+        }
+        ImGui::TableSetColumnIndex(1);
+        ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
+        ImGui::TableSetColumnIndex(2);
+        ImGui::Text("%.2f", c.before.position.x() / D);
+        ImGui::TableSetColumnIndex(3);
+        ImGui::Text("%.1f", c.impact.alpha * kRadToDeg);
+        ImGui::TableSetColumnIndex(4);
+        ImGui::TextUnformatted(c.impact.mode == ImpactMode::Stick ? "stick" : "slip");
+        ImGui::TableSetColumnIndex(5);
+        ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
+      }
+    }
+    ImGui::EndTable();
+    if (go) apply(state, s.go_to(*go));
+  }
+}
+
+void ExplorerUi::edit(ExplorerState& state, const std::string& key, const std::string& value) {
+  try {
+    state.session->set(key, value);
+    state.status = state.session->message();
+  } catch (const InputError& e) {
+    state.status = e.what();
+    state.warn(e.what());
+  }
+}
+
+void ExplorerUi::scene_panel(ExplorerState& state) {
+  Session& s = *state.session;
+  const Scene& scene = s.segment_at(s.position()).scene;
+  ImGui::TextWrapped("Edits re-simulate from the take-off of hop %llu and keep the hops before "
+                     "it; bed, grain size, seed and start edits restart the trajectory.",
+                     static_cast<unsigned long long>(s.cursor().hop().hop));
+  ImGui::Text("Effects");
+  for (std::string_view effect : Session::effect_names()) {
+    bool on = Session::effect_value(scene.effects, effect);
+    const std::string label(effect);
+    if (ImGui::Checkbox(label.c_str(), &on)) edit(state, "effects." + label, on ? "true" : "false");
+    if (effect != "added_mass" && effect != "basset") ImGui::SameLine();
+  }
+  ImGui::Separator();
+  ImGui::TextDisabled("Enter applies a value (TOML syntax: 0.5, true, \"paper\", [0.05, 0])");
+  if (ImGui::BeginTable("scene", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
+                        ImVec2(0, ImGui::GetContentRegionAvail().y - 8.0f))) {
+    ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, 190.0f);
+    ImGui::TableSetupColumn("value");
+    for (const explorer::SceneEntry& entry : explorer::scene_entries(scene)) {
+      if (entry.key.starts_with("effects.") || entry.key.starts_with("run.trajectories") ||
+          entry.key == "run.hops") {
+        continue;  // effects above; the explorer follows one trajectory
+      }
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(entry.key.c_str());
+      if (ImGui::IsItemHovered() && !entry.comment.empty()) ImGui::SetTooltip("%s", entry.comment.c_str());
+      ImGui::TableSetColumnIndex(1);
+      // The field shows the scene's value except while it is typed in.
+      std::string& text = edits_.try_emplace(entry.key, entry.value).first->second;
+      ImGui::SetNextItemWidth(-1);
+      const std::string id = "##" + entry.key;
+      if (ImGui::InputText(id.c_str(), &text, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        edit(state, entry.key, text);
+      }
+      if (!ImGui::IsItemActive()) text = entry.value;
+    }
+    ImGui::EndTable();
+  }
+}
+
+void ExplorerUi::numerics_panel(ExplorerState& state) {
+  Session& s = *state.session;
+  const explorer::Segment& segment = s.segment_at(s.position());
+  const NumericsParameters& n = segment.scene.numerics;
+  const char* integrators[] = {"explicit_euler", "rk4", "dormand_prince", "exponential_euler"};
+  const IntegratorKind kinds[] = {IntegratorKind::ExplicitEuler, IntegratorKind::RungeKutta4,
+                                  IntegratorKind::DormandPrince, IntegratorKind::ExponentialEuler};
+  int current = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (kinds[k] == n.integrator) current = k;
+  }
+  if (ImGui::Combo("integrator", &current, integrators, 4)) {
+    edit(state, "numerics.integrator", std::string("\"") + integrators[current] + "\"");
+  }
+  const bool adaptive = n.integrator == IntegratorKind::DormandPrince;
+  double value = adaptive ? n.tolerance : n.step;
+  if (ImGui::InputDouble(adaptive ? "tolerance" : "step (s)", &value, 0.0, 0.0, "%.3g",
+                         ImGuiInputTextFlags_EnterReturnsTrue)) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    edit(state, adaptive ? "numerics.tolerance" : "numerics.step", text);
+  }
+  int contact = n.contact == ContactDetection::Located ? 0 : 1;
+  const char* contacts[] = {"located", "end_of_step"};
+  if (ImGui::Combo("contact", &contact, contacts, 2)) {
+    edit(state, "numerics.contact", std::string("\"") + contacts[contact] + "\"");
+  }
+  ImGui::Separator();
+  // Cost: the hop at the cursor, and the mean over the segment's hops.
+  const explorer::HopTrack& hop = s.history().hops[s.current_hop()];
+  const HopRecord& cost = hop.ended ? hop.record : s.cursor().hop();
+  ImGui::Text("Hop %llu%s: %llu steps, %llu force evaluations",
+              static_cast<unsigned long long>(cost.hop), hop.ended ? "" : " so far",
+              static_cast<unsigned long long>(cost.steps),
+              static_cast<unsigned long long>(cost.evaluations));
+  double seconds = 0.0;
+  std::uint64_t hops = 0;
+  for (const explorer::HopTrack& h : s.history().hops) {
+    if (h.ended && h.segment == hop.segment) {
+      seconds += h.compute_seconds;
+      ++hops;
+    }
+  }
+  if (state.frozen_clock) {
+    ImGui::TextDisabled("time per hop: (clock frozen)");
+  } else if (hops > 0) {
+    ImGui::Text("time per hop: %.1f us (mean of %llu hops of this segment)", 1e6 * seconds / static_cast<double>(hops),
+                static_cast<unsigned long long>(hops));
+  }
+  if (!state.frozen_clock && frame_seconds_ > 0.0) {
+    ImGui::Text("frame: %.2f ms (%.0f frames/s)", 1e3 * frame_seconds_, 1.0 / frame_seconds_);
+  }
+  ImGui::Separator();
+  ImGui::Text("Error of this hop against a reference");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Dormand-Prince at tolerance %.0e with located contacts, from the same "
+                     "take-off over the same bed",
+                     explorer::kReferenceTolerance);
+  ImGui::PopStyleColor();
+  if (state.playing) {
+    ImGui::TextDisabled("(computed when paused)");
+    return;
+  }
+  const explorer::ReferenceComparison& ref = s.reference_comparison();
+  if (!ref.compared) {
+    ImGui::TextWrapped("%s", ref.message.c_str());
+    return;
+  }
+  const double D = segment.scene.particle.diameter;
+  const double u = segment.model.shear_velocity();
+  if (ImGui::BeginTable("reference", 2, ImGuiTableFlags_RowBg)) {
+    row("hop length", "%.2e D", ref.length_error / D);
+    row("apex height", "%.2e D", ref.apex_error / D);
+    row("impact angle", "%.2e deg", ref.alpha_error * kRadToDeg);
+    row("impact speed", "%.2e u*", ref.speed_error / u);
+    text_row("first contact", ref.same_sphere ? "same bed sphere" : "a DIFFERENT bed sphere");
+    row("reference cost", "%llu evaluations", static_cast<unsigned long long>(ref.reference_evaluations));
+    ImGui::EndTable();
+  }
+}
+
+void ExplorerUi::history_panel(ExplorerState& state) {
+  Session& s = *state.session;
+  const double D = s.scene().particle.diameter;
+  std::vector<double> lengths, apexes, angles;
+  for (const explorer::HopTrack& hop : s.history().hops) {
+    if (!hop.ended || hop.end_position > s.position()) continue;
+    lengths.push_back(hop.record.length() / D);
+    apexes.push_back(hop.record.apex_y / D);
+  }
+  for (const explorer::ImpactTrack& impact : s.history().impacts) {
+    if (impact.position > s.position()) break;
+    angles.push_back(impact.record.collision.impact.alpha * kRadToDeg);
+  }
+  ImGui::Text("Up to the cursor:");
+  plot("hop length", lengths, "D");
+  plot("apex height", apexes, "D");
+  plot("impact angle", angles, "deg");
+  ImGui::Separator();
+  const explorer::History& h = s.history();
+  ImGui::Text("Computed: %zu hops, %zu collisions, %zu sections", h.hops.size(), h.impacts.size(),
+              h.sections.size());
+  ImGui::Text("Memory: %.1f MB history, %zu checkpoints, %zu scene segment(s)",
+              static_cast<double>(h.bytes()) / 1e6, s.checkpoint_count(), s.segment_count());
+  ImGui::Separator();
+  ImGui::Text("Export to %s/", export_directory_.c_str());
+  if (ImGui::Button("view PNG")) export_view(state, "png");
+  ImGui::SameLine();
+  if (ImGui::Button("view SVG")) export_view(state, "svg");
+  ImGui::SameLine();
+  if (ImGui::Button("view PDF")) export_view(state, "pdf");
+  ImGui::SameLine();
+  if (ImGui::Button("history CSV")) export_csv(state);
+  ImGui::Text("Layers");
+  bool* layers[] = {&state.layers.bed,     &state.layers.trajectory, &state.layers.future,
+                    &state.layers.section, &state.layers.contact,    &state.layers.velocity,
+                    &state.layers.spin,    &state.layers.labels};
+  for (std::size_t k = 0; k < std::size(layers); ++k) {
+    ImGui::Checkbox(explorer::kLayerNames[k], layers[k]);
+    if (k % 4 != 3) ImGui::SameLine();
+  }
+}
+
+void ExplorerUi::help_panel() {
+  ImGui::TextWrapped("Step through a trajectory: every state is rebuilt exactly from the "
+                     "engine's random streams, backwards too.");
+  if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 120.0f);
+    ImGui::TableSetupColumn("action");
+    for (const Shortcut& s : kShortcuts) text_row(s.keys, s.action);
+    ImGui::EndTable();
+  }
+  ImGui::TextWrapped("Arrows: velocity, %.0f D per u*. Spin markers sweep their full arc at "
+                     "%.0f u*/D. Faint dashes: the path computed ahead of the cursor.",
+                     explorer::kDiametersPerShearVelocity, explorer::kFullSweepSpin);
+}
+
+void ExplorerUi::export_view(ExplorerState& state, const char* extension) {
+  try {
+    std::filesystem::create_directories(export_directory_);
+    const std::string path = export_directory_ + "/view-hop" +
+                             std::to_string(state.session->cursor().hop().hop) + "." + extension;
+    explorer::export_view(path, view_page_.width(), view_page_.height(), *state.session,
+                          state.camera, state.layers, font_file_);
+    state.status = "wrote " + path;
+  } catch (const std::exception& e) {
+    state.status = e.what();
+    state.warn(e.what());
+  }
+}
+
+void ExplorerUi::export_csv(ExplorerState& state) {
+  try {
+    explorer::export_history(export_directory_, *state.session);
+    state.status = "wrote " + export_directory_ + "/hops.csv and collisions.csv";
+  } catch (const std::exception& e) {
+    state.status = e.what();
+    state.warn(e.what());
+  }
+}
+
+void ExplorerUi::shortcuts(ExplorerState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;  // typing in a field
+  Session& s = *state.session;
+  if (pressed_key(ImGuiKey_Space)) state.playing = !state.playing;
+  if (pressed_key(ImGuiKey_RightArrow) || pressed('.')) apply(state, s.step(1));
+  if (pressed_key(ImGuiKey_LeftArrow) || pressed(',')) apply(state, s.step(-1));
+  if (pressed('N')) apply(state, s.next_collision());
+  if (pressed('P')) apply(state, s.previous_collision());
+  if (pressed_key(ImGuiKey_Home)) apply(state, s.go_to(0));
+  if (pressed_key(ImGuiKey_End)) apply(state, s.go_to(s.frontier_position()));
+  if (pressed('G')) focus_hop_input_ = true;
+  if (pressed(']')) state.faster();
+  if (pressed('[')) state.slower();
+  if (pressed('F')) state.camera.follow = !state.camera.follow;
+  if (pressed('Z')) {
+    state.camera.follow = false;
+    state.fit_current_hop(view_page_);
+  }
+  for (int k = 0; k < 5; ++k) {
+    if (pressed('1' + k)) state.panel = explorer::kPanelNames[k];
+  }
+  if (pressed('H') || ImGui::IsKeyPressed(kGlfwKeyF1, false)) state.panel = "help";
+  if (pressed('E')) export_view(state, "png");
+  if (pressed('C')) export_csv(state);
+  if (pressed('Q') || pressed_key(ImGuiKey_Escape)) quit_requested_ = true;
+}
+
+}  // namespace saltbed::viewer

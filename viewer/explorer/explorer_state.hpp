@@ -1,0 +1,51 @@
+#pragma once
+// Everything the explorer shows besides the GL window: the session, the
+// camera, the layers, playback and the messages of the last actions. The
+// window's panels and the script commands both act on it.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explorer/camera.hpp"
+#include "explorer/session.hpp"
+#include "explorer/view_drawing.hpp"
+
+namespace saltbed::explorer {
+
+// Playback speed bounds (simulated seconds per real second): a hop of the
+// default scene lasts about 0.05 s, so 0.01 shows it over 5 s and 100 runs
+// 30 hops a frame.
+inline constexpr double kMinSpeed = 1e-3;
+inline constexpr double kMaxSpeed = 100.0;
+inline constexpr double kDefaultSpeed = 0.05;
+
+// The panels of the side bar, in tab order.
+inline constexpr const char* kPanelNames[] = {"collision", "scene", "numerics", "history", "help"};
+
+struct ExplorerState {
+  std::unique_ptr<Session> session;
+  Camera camera;
+  ViewLayers layers;
+  double speed = kDefaultSpeed;
+  bool playing = false;
+  std::string panel = "collision";
+  // Measured times are shown unless frozen (reproducible screenshots show
+  // no wall-clock numbers).
+  bool frozen_clock = false;
+  std::string status;                 // the last action's outcome
+  std::vector<std::string> warnings;  // refused edits, limits hit (newest last)
+
+  void warn(std::string message);
+  // Playback: faster or slower by a factor of two, within the bounds.
+  void faster();
+  void slower();
+  // Moves the camera to show the cursor's hop whole, the bed under it.
+  void fit_current_hop(const render::Rect& page);
+};
+
+// The panel of that name; throws InputError listing the names.
+std::string checked_panel(std::string_view name);
+
+}  // namespace saltbed::explorer

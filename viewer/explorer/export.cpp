@@ -1,0 +1,43 @@
+#include "explorer/export.hpp"
+
+#include "output_file.hpp"
+#include "run_rows.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/render/cairo_canvas.hpp"
+
+namespace saltbed::explorer {
+
+void export_view(const std::filesystem::path& path, double width, double height,
+                 const Session& session, const Camera& camera, const ViewLayers& layers,
+                 const std::string& font_file) {
+  std::string extension = path.extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  if (extension.empty()) {
+    throw InputError("export: " + path.string() + " has no extension; use .png, .svg or .pdf");
+  }
+  const render::ImageFormat format = render::parse_image_format(extension);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  render::CairoCanvas canvas(format, width, height, font_file, path.string());
+  const render::Color white{1.0, 1.0, 1.0, 1.0};
+  canvas.page_path({{0, 0}, {width, 0}, {width, height}, {0, height}}, true, nullptr, &white);
+  draw_explorer_view(canvas, {0.0, 0.0, width, height}, session, camera, layers);
+  canvas.save();
+}
+
+void export_history(const std::filesystem::path& directory, const Session& session) {
+  std::filesystem::create_directories(directory);
+  cli::OutputFile hops((directory / "hops.csv").string());
+  hops.stream() << cli::kHopsHeader << '\n';
+  for (const HopTrack& hop : session.history().hops) {
+    if (hop.ended) cli::write_hop_row(hops.stream(), hop.record);
+  }
+  cli::OutputFile collisions((directory / "collisions.csv").string());
+  collisions.stream() << cli::kCollisionsHeader << '\n';
+  for (const ImpactTrack& impact : session.history().impacts) {
+    cli::write_collision_row(collisions.stream(), impact.record);
+  }
+  hops.commit();
+  collisions.commit();
+}
+
+}  // namespace saltbed::explorer

@@ -1,0 +1,327 @@
+#include "explorer/script.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "explorer/export.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/number_text.hpp"
+
+namespace saltbed::explorer {
+
+namespace {
+
+enum class Arg { Integer, Count, Number, Word, Path, Rest };
+
+struct Spec {
+  std::string_view name;
+  std::vector<Arg> required;
+  std::vector<Arg> optional;
+};
+
+const std::vector<Spec>& specs() {
+  static const std::vector<Spec> table = {
+      {"step", {Arg::Integer}, {}},
+      {"back", {Arg::Count}, {}},
+      {"next-collision", {}, {Arg::Count}},
+      {"prev-collision", {}, {Arg::Count}},
+      {"hop", {Arg::Count}, {}},
+      {"play", {Arg::Number}, {}},
+      {"speed", {Arg::Number}, {}},
+      {"playing", {Arg::Word}, {}},
+      {"set", {Arg::Word, Arg::Rest}, {}},
+      {"toggle", {Arg::Word}, {}},
+      {"camera", {Arg::Word}, {}},
+      {"zoom", {Arg::Number}, {}},
+      {"centre", {Arg::Number, Arg::Number}, {}},
+      {"pan", {Arg::Number, Arg::Number}, {}},
+      {"layer", {Arg::Word, Arg::Word}, {}},
+      {"panel", {Arg::Word}, {}},
+      {"screenshot", {Arg::Path}, {}},
+      {"export", {Arg::Path}, {}},
+      {"export-csv", {Arg::Path}, {}},
+      {"dump", {Arg::Path}, {}},
+      {"frames", {Arg::Count}, {}},
+      {"measure-frames", {Arg::Count}, {}},
+      {"quit", {}, {}},
+  };
+  return table;
+}
+
+const Spec* find_spec(std::string_view name) {
+  for (const Spec& spec : specs()) {
+    if (spec.name == name) return &spec;
+  }
+  return nullptr;
+}
+
+bool parse_integer(std::string_view text, std::int64_t& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc{} && end == text.data() + text.size();
+}
+
+bool parse_number(std::string_view text, double& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
+}
+
+std::int64_t integer_arg(const ScriptCommand& c, std::size_t k, std::int64_t fallback) {
+  if (k >= c.args.size()) return fallback;
+  std::int64_t value = 0;
+  parse_integer(c.args[k], value);  // checked by parse_script
+  return value;
+}
+
+double number_arg(const ScriptCommand& c, std::size_t k) {
+  double value = 0.0;
+  parse_number(c.args[k], value);
+  return value;
+}
+
+void check_argument(const ScriptCommand& c, Arg kind, const std::string& text) {
+  const auto fail = [&](const std::string& expected) {
+    throw InputError(c.where() + ": " + c.name + ": expected " + expected + ", got '" + text + "'");
+  };
+  std::int64_t integer = 0;
+  double number = 0.0;
+  switch (kind) {
+    case Arg::Integer:
+      if (!parse_integer(text, integer)) fail("a whole number");
+      break;
+    case Arg::Count:
+      if (!parse_integer(text, integer) || integer < 0) fail("a whole number >= 0");
+      break;
+    case Arg::Number:
+      if (!parse_number(text, number)) fail("a finite number");
+      break;
+    case Arg::Word:
+    case Arg::Path:
+    case Arg::Rest:
+      break;
+  }
+}
+
+// The checks that need no session: words from a fixed set.
+void check_words(const ScriptCommand& c) {
+  const auto one_of = [&](const std::string& word, std::initializer_list<std::string_view> set) {
+    std::string names;
+    for (std::string_view w : set) {
+      if (word == w) return;
+      names += (names.empty() ? "" : ", ") + std::string(w);
+    }
+    throw InputError(c.where() + ": " + c.name + ": expected one of " + names + ", got '" + word +
+                     "'");
+  };
+  try {
+    if (c.name == "camera") one_of(c.args[0], {"follow", "free", "fit"});
+    if (c.name == "playing") one_of(c.args[0], {"on", "off"});
+    if (c.name == "layer") {
+      ViewLayers layers;
+      layer_by_name(layers, c.args[0]);
+      one_of(c.args[1], {"on", "off"});
+    }
+    if (c.name == "panel") checked_panel(c.args[0]);
+    if (c.name == "toggle") Session::effect_value(Effects{}, c.args[0]);
+    if (c.name == "speed") {
+      const double v = number_arg(c, 0);
+      if (v < kMinSpeed || v > kMaxSpeed) {
+        throw InputError("speed must be in [" + shortest_text(kMinSpeed) + ", " +
+                         shortest_text(kMaxSpeed) + "] simulated s per s");
+      }
+    }
+    if (c.name == "zoom") {
+      const double v = number_arg(c, 0);
+      if (v < kMinPixelsPerDiameter || v > kMaxPixelsPerDiameter) {
+        throw InputError("zoom must be in [" + shortest_text(kMinPixelsPerDiameter) + ", " +
+                         shortest_text(kMaxPixelsPerDiameter) + "] pixels per D");
+      }
+    }
+    if (c.name == "play" && number_arg(c, 0) < 0.0) throw InputError("play needs seconds >= 0");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.starts_with(c.where())) throw;
+    throw InputError(c.where() + ": " + message);
+  }
+}
+
+}  // namespace
+
+std::vector<ScriptCommand> parse_script(std::string_view text, const std::string& source) {
+  std::vector<ScriptCommand> commands;
+  std::istringstream in{std::string(text)};
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const std::size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    ScriptCommand c;
+    c.source = source;
+    c.line = number;
+    if (!(words >> c.name)) continue;
+    const Spec* spec = find_spec(c.name);
+    if (!spec) {
+      std::string names;
+      for (const Spec& s : specs()) names += (names.empty() ? "" : ", ") + std::string(s.name);
+      throw InputError(c.where() + ": unknown command '" + c.name + "'; expected one of " + names);
+    }
+    std::vector<std::string> args;
+    for (std::string w; words >> w;) args.push_back(w);
+    const bool rest = !spec->required.empty() && spec->required.back() == Arg::Rest;
+    if (rest && args.size() >= spec->required.size()) {
+      // The last argument is the rest of the line (a TOML value with spaces).
+      std::string joined;
+      for (std::size_t k = spec->required.size() - 1; k < args.size(); ++k) {
+        joined += (joined.empty() ? "" : " ") + args[k];
+      }
+      args.resize(spec->required.size() - 1);
+      args.push_back(joined);
+    }
+    const std::size_t most = spec->required.size() + spec->optional.size();
+    if (args.size() < spec->required.size() || args.size() > most) {
+      throw InputError(c.where() + ": " + c.name + " takes " +
+                       (spec->optional.empty()
+                            ? std::to_string(spec->required.size())
+                            : std::to_string(spec->required.size()) + " to " + std::to_string(most)) +
+                       " argument(s), got " + std::to_string(args.size()));
+    }
+    c.args = std::move(args);
+    for (std::size_t k = 0; k < c.args.size(); ++k) {
+      const Arg kind = k < spec->required.size() ? spec->required[k]
+                                                 : spec->optional[k - spec->required.size()];
+      check_argument(c, kind, c.args[k]);
+    }
+    check_words(c);
+    commands.push_back(std::move(c));
+  }
+  return commands;
+}
+
+std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the script");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_script(text.str(), file.string());
+}
+
+void run_command(const ScriptCommand& c, ExplorerState& state, ScriptHost& host) {
+  Session& s = *state.session;
+  bool moved = true;
+  const std::string& name = c.name;
+  if (name == "step") {
+    moved = s.step(integer_arg(c, 0, 0));
+  } else if (name == "back") {
+    moved = s.step(-integer_arg(c, 0, 0));
+  } else if (name == "next-collision") {
+    moved = s.next_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1)));
+  } else if (name == "prev-collision") {
+    moved = s.previous_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1)));
+  } else if (name == "hop") {
+    moved = s.go_to_hop(static_cast<std::uint64_t>(integer_arg(c, 0, 0)));
+  } else if (name == "play") {
+    moved = s.advance_time(number_arg(c, 0));
+  } else if (name == "speed") {
+    state.speed = number_arg(c, 0);
+  } else if (name == "playing") {
+    state.playing = c.args[0] == "on";
+  } else if (name == "set" || name == "toggle") {
+    try {
+      if (name == "set") {
+        s.set(c.args[0], c.args[1]);
+      } else {
+        s.toggle_effect(c.args[0]);
+      }
+      state.status = s.message();
+    } catch (const InputError& e) {
+      state.status = e.what();
+      state.warn(c.where() + ": " + e.what());
+    }
+    return;
+  } else if (name == "camera") {
+    if (c.args[0] == "fit") {
+      state.camera.follow = false;
+      state.fit_current_hop(host.view_page());
+    } else {
+      state.camera.follow = c.args[0] == "follow";
+    }
+  } else if (name == "zoom") {
+    state.camera.pixels_per_diameter = number_arg(c, 0);
+  } else if (name == "centre") {
+    state.camera.follow = false;
+    state.camera.centre_x = number_arg(c, 0);
+    state.camera.centre_y = number_arg(c, 1);
+  } else if (name == "pan") {
+    state.camera.follow = false;
+    state.camera.centre_x += number_arg(c, 0);
+    state.camera.centre_y += number_arg(c, 1);
+  } else if (name == "layer") {
+    layer_by_name(state.layers, c.args[0]) = c.args[1] == "on";
+  } else if (name == "panel") {
+    state.panel = checked_panel(c.args[0]);
+  } else if (name == "screenshot") {
+    host.screenshot(c.args[0]);
+  } else if (name == "export") {
+    const render::Rect page = host.view_page();
+    export_view(c.args[0], page.width(), page.height(), s, state.camera, state.layers,
+                host.font_file());
+  } else if (name == "export-csv") {
+    export_history(c.args[0], s);
+  } else if (name == "dump") {
+    std::ofstream out(c.args[0]);
+    if (!out) throw std::runtime_error(c.where() + ": cannot write " + c.args[0]);
+    out << state_json(state) << '\n';
+  } else if (name == "frames" || name == "measure-frames") {
+    host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), name == "measure-frames");
+  } else if (name == "quit") {
+    host.request_quit();
+  }
+  if (!moved) {
+    state.status = s.message();
+    state.warn(c.where() + ": " + s.message());
+  } else if (!s.message().empty()) {
+    state.status = s.message();
+  }
+}
+
+std::string state_json(const ExplorerState& state) {
+  const Session& s = *state.session;
+  const TrajectoryStepper& cursor = s.cursor();
+  const auto exact = [](double v) { return shortest_text(v); };
+  nlohmann::json j;
+  j["position"] = s.position();
+  j["frontier_position"] = s.frontier_position();
+  j["hop"] = cursor.hop().hop;
+  j["steps_in_hop"] = cursor.hop().steps;
+  j["time"] = exact(cursor.time());
+  j["x"] = exact(cursor.state().position.x());
+  j["y"] = exact(cursor.state().position.y());
+  j["vx"] = exact(cursor.state().velocity.x());
+  j["vy"] = exact(cursor.state().velocity.y());
+  j["omega"] = exact(cursor.state().omega);
+  j["finished"] = cursor.finished();
+  j["hops_computed"] = s.history().hops.size();
+  j["collisions_computed"] = s.history().impacts.size();
+  j["segments"] = s.segment_count();
+  if (const std::optional<std::size_t> k = s.selected_impact()) {
+    const ImpactRecord& r = s.history().impacts[*k].record;
+    const CollisionRecord& c = r.collision;
+    j["collision"] = {{"number", *k + 1},
+                      {"hop", r.hop},
+                      {"alpha", exact(c.impact.alpha)},
+                      {"bed_x", exact(c.bed.x)},
+                      {"bed_y", exact(c.bed.y)},
+                      {"bed_r", exact(c.bed.r)},
+                      {"mode", impact_mode_name(c.impact.mode)}};
+  }
+  j["status"] = state.status;
+  j["warnings"] = state.warnings;
+  return j.dump(2);
+}
+
+}  // namespace saltbed::explorer

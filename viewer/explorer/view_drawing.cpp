@@ -1,0 +1,437 @@
+#include "explorer/view_drawing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "saltbed/error.hpp"
+
+namespace saltbed::explorer {
+
+using render::Color;
+using render::Point;
+using render::Rect;
+using render::Stroke;
+using render::TextStyle;
+namespace palette = render::palette;
+
+bool& layer_by_name(ViewLayers& layers, std::string_view name) {
+  bool* all[] = {&layers.bed,     &layers.trajectory, &layers.future, &layers.section,
+                 &layers.contact, &layers.velocity,   &layers.spin,   &layers.labels};
+  std::string names;
+  for (std::size_t k = 0; k < std::size(kLayerNames); ++k) {
+    if (name == kLayerNames[k]) return *all[k];
+    names += (k ? ", " : "") + std::string(kLayerNames[k]);
+  }
+  throw InputError("unknown layer '" + std::string(name) + "'; expected one of " + names);
+}
+
+Color radius_color(double r, double mean_r, double sigma_r) {
+  // Viridis at five stops, mixed 45 % with white.
+  static constexpr std::array<std::array<double, 3>, 5> kStops = {{{0.267, 0.005, 0.329},
+                                                                   {0.230, 0.322, 0.546},
+                                                                   {0.128, 0.567, 0.551},
+                                                                   {0.369, 0.789, 0.383},
+                                                                   {0.993, 0.906, 0.144}}};
+  constexpr double kWhite = 0.45;
+  // r / mean_r over mean +- 2.5 sd maps onto [0, 1]; a bed of equal spheres
+  // is the middle colour.
+  const double spread = std::max(2.5 * sigma_r, 1e-12);
+  const double u = std::clamp(0.5 + 0.5 * (r / mean_r - 1.0) / spread, 0.0, 1.0);
+  const double position = u * (kStops.size() - 1);
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(position), kStops.size() - 2);
+  const double f = position - static_cast<double>(k);
+  Color c;
+  c.r = (1 - kWhite) * ((1 - f) * kStops[k][0] + f * kStops[k + 1][0]) + kWhite;
+  c.g = (1 - kWhite) * ((1 - f) * kStops[k][1] + f * kStops[k + 1][1]) + kWhite;
+  c.b = (1 - kWhite) * ((1 - f) * kStops[k][2] + f * kStops[k + 1][2]) + kWhite;
+  return c;
+}
+
+namespace {
+
+// Contact-frame arrows are at least this long (pixels), readable at any zoom.
+constexpr double kMinArrowPixels = 40.0;
+
+std::string format(const char* pattern, double a) {
+  char text[96];
+  std::snprintf(text, sizeof text, pattern, a);
+  return text;
+}
+
+// The drawing's shared quantities: scales and the view's range.
+struct Frame {
+  const Session& session;
+  const Scene& scene;
+  double D;           // m
+  double u_star;      // m/s
+  Rect world;         // D
+  double pixels_per_d;
+};
+
+Point in_d(const Frame& f, const Eigen::Vector2d& p) { return {p.x() / f.D, p.y() / f.D}; }
+
+// The section track that owns each x: section k from where a grain could
+// first reach its spheres (anchor - r - r_max) to where section k+1 takes
+// over, so that overlapping independent sections are not drawn on top of
+// each other.
+double take_over_x(const Frame& f, const SectionTrack& track) {
+  const double reach = 0.5 * f.D + f.session.segment_at(track.first_position).setup.section()
+                                       .bed.max_radius();
+  return (track.anchor_x - reach) / f.D;
+}
+
+void draw_bed(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+              std::optional<std::size_t> current_section) {
+  const History& history = f.session.history();
+  const BedParameters& bed = f.scene.bed;
+  const double mean_r = bed.mean_radius();
+  const Stroke outline{palette::kBed, 0.6, {}};
+  const Stroke current_outline{palette::kSection, 1.4, {}};
+  const double r_max = bed.max_radius() / f.D;
+  if (mean_r / f.D * f.pixels_per_d < kMinSpherePixels) {
+    // Too small to draw one by one: the bed as a band over its centroids.
+    const Color band = palette::kBedFill;
+    canvas.polygon({{f.world.x0, -1.0}, {f.world.x1, -1.0}, {f.world.x1, 0.5}, {f.world.x0, 0.5}},
+                   nullptr, &band);
+    return;
+  }
+  for (std::size_t k = 0; k < history.sections.size(); ++k) {
+    const SectionTrack& track = history.sections[k];
+    const double from = k == 0 ? -INFINITY : take_over_x(f, track);
+    const double to =
+        k + 1 < history.sections.size() ? take_over_x(f, history.sections[k + 1]) : INFINITY;
+    const double lo = std::max(from, f.world.x0 - r_max) * f.D;
+    const double hi = std::min(to, f.world.x1 + r_max) * f.D;
+    if (lo >= hi) continue;
+    const auto by_x = [](const Sphere& s, double x) { return s.x < x; };
+    auto it = std::lower_bound(track.spheres.begin(), track.spheres.end(), lo, by_x);
+    const auto end = std::lower_bound(it, track.spheres.end(), hi, by_x);
+    const bool current = layers.section && current_section == k;
+    for (; it != end; ++it) {
+      const Color fill = radius_color(it->r, mean_r, bed.sigma_r);
+      canvas.circle({it->x / f.D, it->y / f.D}, it->r / f.D, current ? &current_outline : &outline,
+                    &fill);
+    }
+  }
+}
+
+// The start segment l of a section, as a bracket under the bed, and the
+// anchor where the section was built.
+void draw_section_marks(render::Canvas& canvas, const Frame& f, const SectionTrack& track) {
+  const Stroke bracket{palette::kSection, 1.4, {}};
+  const Stroke anchor{palette::kSection, 0.9, {4.0, 3.0}};
+  const double y = -1.55;  // D: under the lowest centroids of the bed (3 sigma_y = 1 D)
+  const double lo = track.start_segment.lo / f.D, hi = track.start_segment.hi / f.D;
+  canvas.line({lo, y}, {hi, y}, bracket);
+  canvas.line({lo, y - 0.15}, {lo, y + 0.15}, bracket);
+  canvas.line({hi, y - 0.15}, {hi, y + 0.15}, bracket);
+  TextStyle text;
+  text.size = 11.0;
+  text.color = palette::kSection;
+  text.align = render::Align::Middle;
+  text.baseline = render::Baseline::Top;
+  canvas.label({0.5 * (lo + hi), y}, format("l = %.2f D", (hi - lo)), text, 0.0, 4.0);
+  const double x = track.anchor_x / f.D;
+  canvas.line({x, -1.2}, {x, f.world.y1}, anchor);
+  text.align = render::Align::Start;
+  text.baseline = render::Baseline::Top;
+  canvas.label({x, f.world.y1}, "section " + std::to_string(track.number), text, 4.0, 4.0);
+}
+
+// The path of one hop, split at the cursor into a solid past and a faint
+// computed future; points closer than a pixel are merged.
+void draw_hop_path(render::Canvas& canvas, const Frame& f, const HopTrack& hop, double cut_time,
+                   const Point* grain, const ViewLayers& layers) {
+  const Stroke past{palette::kPath, 1.6, {}};
+  const Stroke ahead{palette::kPath.with_alpha(0.35), 1.2, {5.0, 4.0}};
+  const double min_step = 1.0 / f.pixels_per_d;  // D
+  std::vector<Point> solid, faint;
+  const double x0 = hop.record.x_start;
+  for (const PathSample& s : hop.path) {
+    const Point p{(x0 + s.x) / f.D, s.y / f.D};
+    std::vector<Point>& into = s.t <= cut_time ? solid : faint;
+    if (&into == &faint && faint.empty() && !solid.empty()) {
+      if (grain) {
+        solid.push_back(*grain);
+        faint.push_back(*grain);
+      } else {
+        faint.push_back(solid.back());
+      }
+    }
+    if (!into.empty() && std::abs(into.back().x - p.x) < min_step &&
+        std::abs(into.back().y - p.y) < min_step) {
+      continue;
+    }
+    into.push_back(p);
+  }
+  if (grain && faint.empty() && !solid.empty()) solid.push_back(*grain);
+  if (solid.size() > 1) canvas.polyline(solid, past);
+  if (layers.future && faint.size() > 1) canvas.polyline(faint, ahead);
+}
+
+void draw_trajectory(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+                     const Point& grain) {
+  const History& history = f.session.history();
+  const std::size_t current = f.session.current_hop();
+  const double t_cursor = f.session.cursor().time();
+  for (std::size_t k = 0; k < history.hops.size(); ++k) {
+    const HopTrack& hop = history.hops[k];
+    if (k > current && !layers.future) break;
+    // Cull hops outside the view by their x extent.
+    double lo = hop.record.x_start, hi = hop.record.x_start;
+    if (!hop.path.empty()) {
+      lo += std::min(0.0f, hop.path.back().x);
+      hi += std::max(0.0f, hop.path.back().x);
+    }
+    if (hi / f.D < f.world.x0 - 1.0 || lo / f.D > f.world.x1 + 1.0) continue;
+    const double cut = k < current ? INFINITY : k > current ? -INFINITY
+                                                            : t_cursor - hop.record.t_start;
+    draw_hop_path(canvas, f, hop, cut, k == current ? &grain : nullptr, layers);
+  }
+  // Contact points of the impacts in view.
+  const std::uint64_t position = f.session.position();
+  for (const ImpactTrack& impact : history.impacts) {
+    const Point c = in_d(f, impact.record.collision.impact.contact_point);
+    if (c.x < f.world.x0 - 1.0 || c.x > f.world.x1 + 1.0) continue;
+    const bool past = impact.position <= position;
+    if (!past && !layers.future) continue;
+    canvas.marker(c, 5.0, past ? palette::kContact : palette::kContact.with_alpha(0.35));
+  }
+}
+
+// A curved arrow around a grain of radius `r` (D) at `centre`: its sweep
+// shows the spin's sense and size.
+void draw_spin(render::Canvas& canvas, const Frame& f, Point centre, double r, double omega,
+               const Color& color, std::string_view label = {}) {
+  const double full = kFullSweepSpin * f.u_star / f.D;  // rad/s
+  const double sweep = std::clamp(omega / full, -1.0, 1.0) * (300.0 / 180.0) * std::numbers::pi;
+  if (std::abs(sweep) < 1e-3) return;
+  const double radius = r + 0.12;
+  const double start = 0.5 * std::numbers::pi;
+  const Stroke stroke{color, 1.3, {}};
+  constexpr int kSegments = 24;
+  std::vector<Point> arc;
+  for (int k = 0; k <= kSegments; ++k) {
+    const double a = start + sweep * k / kSegments;
+    arc.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+  }
+  canvas.polyline(arc, stroke);
+  canvas.arrow(arc[kSegments - 1], arc[kSegments], stroke, 6.0);
+  if (!label.empty()) {
+    TextStyle text;
+    text.size = 14.0;
+    text.color = color;
+    text.align = render::Align::Middle;
+    text.baseline = render::Baseline::Bottom;
+    canvas.label(arc[0], label, text, 0.0, -2.0);
+  }
+}
+
+void draw_grain(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+                const Point& grain, bool at_collision) {
+  const TrajectoryStepper& cursor = f.session.cursor();
+  const double r = 0.5;  // D
+  const Stroke outline{palette::kGrain, 1.3, {}};
+  const Color fill = palette::kGrain.with_alpha(0.35);
+  canvas.circle(grain, r, &outline, &fill);
+  // Right at a collision its after-velocity and after-spin are drawn instead.
+  if (at_collision) return;
+  if (layers.spin) draw_spin(canvas, f, grain, r, cursor.state().omega, palette::kGrain);
+  if (layers.velocity) {
+    const Eigen::Vector2d v = cursor.state().velocity / f.u_star * kDiametersPerShearVelocity;
+    if (v.norm() > 0.05) {
+      canvas.arrow(grain, {grain.x + v.x(), grain.y + v.y()}, {palette::kInk, 1.2, {}}, 6.0);
+    }
+  }
+}
+
+void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+                    const ImpactTrack& track, std::size_t number) {
+  const CollisionRecord& c = track.record.collision;
+  const ImpactResult& i = c.impact;
+  const Point bed{c.bed.x / f.D, c.bed.y / f.D};
+  const double r_b = c.bed.r / f.D;
+  const Stroke struck_outline{palette::kContact, 1.6, {}};
+  const Color struck_fill = palette::kContact.with_alpha(0.55);
+  canvas.circle(bed, r_b, &struck_outline, &struck_fill);
+  const Point contact = in_d(f, i.contact_point);
+  const Eigen::Vector2d touching_m = i.contact_point + 0.5 * f.D * i.normal;
+  const Point touching = in_d(f, touching_m);
+  const Stroke ghost{palette::kGrain, 1.0, {3.0, 2.0}};
+  canvas.circle(touching, 0.5, &ghost, nullptr);
+  TextStyle text;
+  text.size = 16.0;
+  text.baseline = render::Baseline::Middle;
+  if (layers.contact) {
+    // n and tau at the contact point (Fig. 7), alpha from the vertical at
+    // the bed sphere's centre (eq. 4).
+    // Arrows of 1 D, or of kMinArrowPixels when the view is zoomed out.
+    const double length = std::max(1.0, kMinArrowPixels / f.pixels_per_d);
+    const Stroke n_stroke{palette::kInk, 1.5, {}};
+    const Point n_tip{contact.x + length * i.normal.x(), contact.y + length * i.normal.y()};
+    const Point t_tip{contact.x + length * i.tangent.x(), contact.y + length * i.tangent.y()};
+    canvas.arrow(contact, n_tip, n_stroke, 7.0);
+    canvas.arrow(contact, t_tip, n_stroke, 7.0);
+    canvas.label(n_tip, "n", text, 4.0, 0.0);
+    canvas.label(t_tip, "\u03c4", text, 4.0, 0.0);
+    const Stroke vertical{palette::kInk.with_alpha(0.6), 0.8, {3.0, 2.0}};
+    canvas.line(bed, {bed.x, bed.y + r_b + 0.35}, vertical);
+    const double alpha_deg = i.alpha * 180.0 / std::numbers::pi;
+    canvas.arc(bed, std::max(0.7 * r_b, 0.5 * kMinArrowPixels / f.pixels_per_d), 0.5 * std::numbers::pi, 0.5 * std::numbers::pi + i.alpha,
+               {palette::kInk, 1.1, {}}, format("\u03b1 = %.1f\u00b0", alpha_deg), 13.0);
+    canvas.marker(contact, 7.0, palette::kContact);
+    canvas.marker(contact, 2.5, palette::kInk);
+  }
+  if (layers.velocity) {
+    const double s = kDiametersPerShearVelocity / f.u_star;
+    const Eigen::Vector2d before = c.before.velocity * s;
+    const Eigen::Vector2d after = i.velocity_after * s;
+    const Stroke in_stroke{palette::kPath, 1.6, {}};
+    const Stroke out_stroke{palette::kHighlight, 1.8, {}};
+    const Point from{touching.x - before.x(), touching.y - before.y()};
+    const Point to{touching.x + after.x(), touching.y + after.y()};
+    canvas.arrow(from, touching, in_stroke, 7.0);
+    canvas.arrow(touching, to, out_stroke, 7.0);
+    // Labels near the grain, where the arrows are in view at any zoom.
+    const double near = std::max(1.2, kMinArrowPixels / f.pixels_per_d);
+    const Eigen::Vector2d d_in = before.normalized() * near, d_out = after.normalized() * near;
+    text.color = palette::kPath;
+    canvas.label({touching.x - d_in.x(), touching.y - d_in.y()}, "v\u207b", text, -4.0, -10.0);
+    text.color = palette::kHighlight;
+    canvas.label({touching.x + d_out.x(), touching.y + d_out.y()}, "v\u207a", text, 2.0, -10.0);
+  }
+  if (layers.spin) {
+    draw_spin(canvas, f, touching, 0.5 + 0.2, c.before.omega, palette::kPath, "\u03c9\u207b");
+    draw_spin(canvas, f, touching, 0.5 + 0.45, i.omega_after, palette::kHighlight,
+              "\u03c9\u207a");
+  }
+  if (!layers.labels) return;
+  // The collision's numbers in a box at the top left of the page.
+  const Rect page = canvas.transform().page();
+  std::vector<std::string> lines;
+  lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
+                  std::to_string(track.record.hop) + ")");
+  lines.push_back(format("\u03b1 = %.2f\u00b0", i.alpha * 180.0 / std::numbers::pi) +
+                  (i.mode == ImpactMode::Stick ? ", stick" : ", slip"));
+  char line[160];
+  std::snprintf(line, sizeof line, "v\u207b = (%.4f, %.4f) m/s, \u03c9\u207b = %.1f rad/s",
+                c.before.velocity.x(), c.before.velocity.y(), c.before.omega);
+  lines.push_back(line);
+  std::snprintf(line, sizeof line, "v\u207a = (%.4f, %.4f) m/s, \u03c9\u207a = %.1f rad/s",
+                i.velocity_after.x(), i.velocity_after.y(), i.omega_after);
+  lines.push_back(line);
+  std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
+  lines.push_back(line);
+  const double size = 13.0, row = 17.0;
+  double width = 0.0;
+  for (const std::string& l : lines) width = std::max(width, canvas.text_size(l, size).x);
+  const Rect box{page.x0 + 8.0, page.y0 + 8.0, page.x0 + 20.0 + width,
+                 page.y0 + 14.0 + row * static_cast<double>(lines.size())};
+  const Color box_fill{1.0, 1.0, 1.0, 0.85};
+  const Stroke box_stroke{palette::kBed, 0.8, {}};
+  canvas.page_path({{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}}, true,
+                   &box_stroke, &box_fill);
+  TextStyle body;
+  body.size = size;
+  body.baseline = render::Baseline::Top;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    body.color = k == 0 ? palette::kContact : palette::kInk;
+    canvas.page_text({box.x0 + 6.0, box.y0 + 6.0 + row * static_cast<double>(k)}, lines[k], body);
+  }
+}
+
+// A scale bar of a round number of D at the bottom left, and the colour
+// bar of the bed radii at the bottom right.
+void draw_scale(render::Canvas& canvas, const Frame& f) {
+  const Rect page = canvas.transform().page();
+  static constexpr double kLengths[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000,
+                                        2000, 5000, 10000};
+  double length = kLengths[0];
+  for (double l : kLengths) {
+    length = l;
+    if (l * f.pixels_per_d >= 60.0) break;
+  }
+  const double px = length * f.pixels_per_d;
+  const Stroke bar{palette::kInk, 2.0, {}};
+  const double y = page.y1 - 14.0, x = page.x0 + 12.0;
+  canvas.page_path({{x, y}, {x + px, y}}, false, &bar, nullptr);
+  canvas.page_path({{x, y - 4}, {x, y + 4}}, false, &bar, nullptr);
+  canvas.page_path({{x + px, y - 4}, {x + px, y + 4}}, false, &bar, nullptr);
+  TextStyle text;
+  text.size = 11.0;
+  text.baseline = render::Baseline::Bottom;
+  char label[80];
+  std::snprintf(label, sizeof label, "%g D = %g mm", length, length * f.D * 1e3);
+  canvas.page_text({x, y - 5.0}, label, text);
+
+  const BedParameters& bed = f.scene.bed;
+  constexpr int kBoxes = 24;
+  const double w = 6.0, h = 10.0;
+  const double x1 = page.x1 - 14.0, x0 = x1 - kBoxes * w;
+  for (int k = 0; k < kBoxes; ++k) {
+    const double u = (k + 0.5) / kBoxes;
+    const double ratio = 1.0 + (2.0 * u - 1.0) * 2.5 * std::max(bed.sigma_r, 1e-12);
+    const Color c = radius_color(ratio * bed.mean_radius(), bed.mean_radius(), bed.sigma_r);
+    canvas.page_path({{x0 + k * w, y - h}, {x0 + (k + 1) * w, y - h}, {x0 + (k + 1) * w, y},
+                      {x0 + k * w, y}},
+                     true, nullptr, &c);
+  }
+  text.align = render::Align::Middle;
+  text.baseline = render::Baseline::Bottom;
+  canvas.page_text({0.5 * (x0 + x1), y - h - 3.0}, "bed-sphere radius / mean", text);
+  text.baseline = render::Baseline::Top;
+  const double spread = 2.5 * bed.sigma_r;
+  canvas.page_text({x0, y + 2.0}, format("%.2f", 1.0 - spread), text);
+  canvas.page_text({0.5 * (x0 + x1), y + 2.0}, "1", text);
+  canvas.page_text({x1, y + 2.0}, format("%.2f", 1.0 + spread), text);
+}
+
+}  // namespace
+
+void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session& session,
+                        const Camera& camera, const ViewLayers& layers) {
+  const Segment& segment = session.segment_at(session.position());
+  const Frame f{session, segment.scene, segment.scene.particle.diameter,
+                segment.model.shear_velocity(), camera.world(page), camera.pixels_per_diameter};
+  canvas.set_transform(camera.transform(page));
+  canvas.push_clip(page);
+  const Stroke mean_level{palette::kSection.with_alpha(0.6), 0.8, {5.0, 4.0}};
+  canvas.line({f.world.x0, 0.0}, {f.world.x1, 0.0}, mean_level);
+
+  // The section the cursor's grain is over, if any, as an index of the
+  // history's sections.
+  std::optional<std::size_t> current_section;
+  const TrajectoryStepper& cursor = session.cursor();
+  const History& history = session.history();
+  if (cursor.section()) {
+    for (std::size_t k = history.sections.size(); k-- > 0;) {
+      if (history.sections[k].number + 1 == cursor.sections_built() &&
+          history.sections[k].first_position <= session.position()) {
+        current_section = k;
+        break;
+      }
+    }
+  }
+  if (layers.bed) draw_bed(canvas, f, layers, current_section);
+  if (layers.section && current_section) {
+    draw_section_marks(canvas, f, history.sections[*current_section]);
+  }
+  const Point grain = in_d(f, cursor.state().position);
+  if (layers.trajectory) draw_trajectory(canvas, f, layers, grain);
+  if (const std::optional<std::size_t> shown = session.selected_impact()) {
+    draw_collision(canvas, f, layers, history.impacts[*shown], *shown);
+  }
+  const std::optional<std::size_t> selected = session.selected_impact();
+  const bool at_collision =
+      selected && history.impacts[*selected].position == session.position();
+  draw_grain(canvas, f, layers, grain, at_collision);
+  if (layers.labels) draw_scale(canvas, f);
+  canvas.pop_clip();
+}
+
+}  // namespace saltbed::explorer
