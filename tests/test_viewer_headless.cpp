@@ -107,5 +107,30 @@ TEST(ViewerHeadless, TheSameScriptGivesTheSamePixels) {
   EXPECT_TRUE(c.matches({0, 0.0})) << c.describe();
 }
 
+TEST(ViewerHeadless, PlaybackRunsAtItsSpeed) {
+  // 120 frames of 1/60 s at 0.25 simulated s per s: 0.5 s of flight, give
+  // or take the last step (a few ms), however long the steps are.
+  fs::create_directories(kWork);
+  const fs::path script = kWork / "playback.txt";
+  const fs::path dump = kWork / "playback.json";
+  std::ofstream(script) << "speed 0.25\nplaying on\nframes 120\nplaying off\ndump "
+                        << dump.string() << "\n";
+  ViewOptions options;
+  options.scene = SALTBED_ASSETS_DIR "/scenes/default.toml";
+  options.assets = SALTBED_ASSETS_DIR;
+  options.headless = true;
+  options.script = script;
+  run_viewer(options);
+  std::ifstream in(dump);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  const auto at = json.find("\"time\": \"");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double t = std::stod(json.substr(at + 9));
+  EXPECT_GE(t, 0.5);
+  EXPECT_LT(t, 0.5 + 0.01);
+}
+
 }  // namespace
 }  // namespace saltbed::viewer

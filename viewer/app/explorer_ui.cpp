@@ -104,8 +104,14 @@ ExplorerUi::ExplorerUi(std::string font_file, std::string export_directory)
 void ExplorerUi::build(ExplorerState& state, const ImFont& font, float width, float height,
                        double dt, bool interactive) {
   // Playback: simulated time runs at `speed` per real second.
+  if (!state.playing) state.play_clock_running = false;
   if (state.playing) {
-    if (!state.session->advance_time(state.speed * dt)) {
+    if (!state.play_clock_running) {
+      state.play_clock = state.session->cursor().time();
+      state.play_clock_running = true;
+    }
+    state.play_clock += state.speed * dt;
+    if (!state.session->advance_to_time(state.play_clock)) {
       state.playing = false;
       state.status = state.session->message();
       if (!state.status.empty()) state.warn(state.status);
@@ -172,6 +178,8 @@ void ExplorerUi::view_area(ExplorerState& state, const ImFont& font, bool intera
 }
 
 void ExplorerUi::apply(ExplorerState& state, bool moved) {
+  // A move while playing restarts the play clock at the new cursor.
+  state.play_clock_running = false;
   const std::string& message = state.session->message();
   state.status = message;
   if (!moved && !message.empty()) state.warn(message);

@@ -30,6 +30,11 @@ struct ExplorerState {
   ViewLayers layers;
   double speed = kDefaultSpeed;
   bool playing = false;
+  // Simulated time of playback (s): it runs at `speed`, and the cursor
+  // follows it step by step, so that steps longer than a frame's share do
+  // not speed playback up.
+  double play_clock = 0.0;
+  bool play_clock_running = false;
   std::string panel = "collision";
   // Measured times are shown unless frozen (reproducible screenshots show
   // no wall-clock numbers).

@@ -280,10 +280,9 @@ bool Session::go_to_hop(std::uint64_t hop) {
   return go_to(history_.hops[hop].first_position);
 }
 
-bool Session::advance_time(double dt) {
+bool Session::advance_to_time(double target) {
   message_.clear();
-  if (!(dt >= 0.0) || !std::isfinite(dt)) throw InputError("advance_time: dt must be >= 0");
-  const double target = cursor_->time() + dt;
+  if (!std::isfinite(target)) throw InputError("advance_to_time: the time must be finite");
   // Replay the computed part, then compute the rest at the frontier and
   // copy it once.
   NullObserver quiet;

@@ -93,7 +93,10 @@ class Session {
   bool go_to_hop(std::uint64_t hop);  // to the hop's take-off
   // Advances the cursor by `dt` seconds of simulated time (play), stopping
   // at the trajectory's end; true while it can go on.
-  bool advance_time(double dt);
+  bool advance_time(double dt) { return advance_to_time(cursor_->time() + dt); }
+  // Advances the cursor until its time reaches `t` (s; it stops on the
+  // first step that reaches it, or at the trajectory's end).
+  bool advance_to_time(double t);
 
   // --- Editing. Throws InputError (scene_file.hpp's messages) and leaves
   // the session unchanged when the value is refused.
