@@ -98,10 +98,16 @@ class FileObserver final : public SaltationObserver {
   std::atomic<std::uint64_t>& done_;
 };
 
+// Copies what is left of `in` to `out`. Streaming an empty rdbuf() would set
+// out's failbit (no character inserted), so an empty rest is skipped.
+void copy_rest(std::ostream& out, std::ifstream& in) {
+  if (in.peek() != std::ifstream::traits_type::eof()) out << in.rdbuf();
+}
+
 // Appends `part` to `out` and deletes it.
 void append_and_remove(std::ostream& out, const fs::path& part) {
   std::ifstream in(part, std::ios::binary);
-  out << in.rdbuf();
+  copy_rest(out, in);
   in.close();
   fs::remove(part);
 }
@@ -247,11 +253,15 @@ void print_summary(const nlohmann::json& summary, const fs::path& out, double se
     std::printf("%s: %llu trajectories, %llu hop rows in %.2f s (%.0f hops/s)\n", name.c_str(),
                 static_cast<unsigned long long>(count), static_cast<unsigned long long>(rows),
                 seconds, static_cast<double>(rows) / seconds);
-    std::printf("hop length %.3f D, apex %.3f D, duration %.3f D/u*, velocity %.3f u*\n",
-                stats["hops"]["length"]["mean_scaled"].get<double>(),
-                stats["hops"]["apex_height"]["mean_scaled"].get<double>(),
-                stats["hops"]["duration"]["mean_scaled"].get<double>(),
-                stats["hops"]["velocity"]["mean_scaled"].get<double>());
+    if (stats["hops"]["length"]["count"].get<std::uint64_t>() == 0) {
+      std::printf("no hop ended in an impact: no hop statistics\n");
+    } else {
+      std::printf("hop length %.3f D, apex %.3f D, duration %.3f D/u*, velocity %.3f u*\n",
+                  stats["hops"]["length"]["mean_scaled"].get<double>(),
+                  stats["hops"]["apex_height"]["mean_scaled"].get<double>(),
+                  stats["hops"]["duration"]["mean_scaled"].get<double>(),
+                  stats["hops"]["velocity"]["mean_scaled"].get<double>());
+    }
     std::printf("outcomes %s\n", stats["outcomes"].dump().c_str());
   }
   std::printf("written to %s\n", out.string().c_str());
@@ -401,7 +411,7 @@ void merge(const MergeOptions& options) {
       if (!in) throw InputError("merge: cannot read " + (part->dir / file).string());
       std::string header;
       std::getline(in, header);
-      joined.stream() << in.rdbuf();
+      copy_rest(joined.stream(), in);
     }
     joined.commit();
   }

@@ -221,6 +221,18 @@ if(SALTBED_HAVE_RENDER)
   expect_match("unknown figure message" "fig99[^\n]*fig1" "${ERR}")
 endif()
 
+# A run with no impact at all (every grain suspended) still writes its
+# files: collisions.csv with its header only.
+run_saltbed(0 "run without impacts" run "${SCENES}/hard/suspension.toml" --trajectories 2 --hops 2
+            --out no_impacts)
+file(STRINGS "${WORK_DIR}/no_impacts/collisions.csv" no_impact_rows)
+list(LENGTH no_impact_rows no_impact_count)
+if(NOT no_impact_count EQUAL 1)
+  message(SEND_ERROR "run without impacts: collisions.csv has ${no_impact_count} lines, expected 1")
+  math(EXPR failures "${failures} + 1")
+endif()
+expect_match("run without impacts summary" "no hop ended in an impact" "${OUT}")
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} command-line check(s) failed")
 endif()
