@@ -28,6 +28,14 @@ target_link_libraries(saltbed_tests PRIVATE saltbed::core saltbed::compile_optio
 target_compile_definitions(saltbed_tests PRIVATE SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(saltbed_tests DISCOVERY_TIMEOUT 60)
 
+# The stability suite (assets/scenes/hard/), with floating-point traps on.
+add_executable(saltbed_stability_tests test_stability.cpp)
+target_link_libraries(saltbed_stability_tests PRIVATE saltbed::core saltbed::compile_options
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(saltbed_stability_tests PRIVATE
+  SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(saltbed_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # Golden-image tests of the figures (render module).
 if(SALTBED_BUILD_RENDER)
   add_executable(saltbed_render_tests test_figures.cpp)
