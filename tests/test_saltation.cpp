@@ -246,7 +246,7 @@ TEST(Saltation, GoldenHashOfASeededEnsemble) {
       hash = fnv1a(hash, v.data(), 2 * sizeof(double));
     }
   }
-  EXPECT_EQ(hash, 0x78cd75f8f4d48c90ULL) << std::hex << hash;
+  EXPECT_EQ(hash, 0xe5acdbbb519d83f7ULL) << std::hex << hash;
 }
 
 TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {

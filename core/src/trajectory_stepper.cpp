@@ -167,6 +167,9 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
   const double level = setup_->trigger_height() + r;  // centre height of the trigger
   const double r_max = setup_->section().bed.max_radius();
   const double max_height = limits.max_height_ratio * diameter;
+  // Below every sphere's bottom (the mirror of the highest top) a grain
+  // centre has passed through the bed: a contact was stepped over.
+  const double floor = -reachable_top_height(scene.bed) - r;
   const double max_speed =
       limits.max_speed_ratio * std::max(model.shear_velocity(), model.settling_velocity());
 
@@ -209,9 +212,21 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
                       "exponential_euler integrator",
                   observer);
   }
+  if (raw.end.position.y() < floor) {
+    return finish(HopOutcome::Invalid,
+                  "the grain passed through the bed in hop " + std::to_string(hop_.hop) +
+                      " (its centre fell below every sphere): a contact was stepped over; use "
+                      "located contacts or a smaller step",
+                  observer);
+  }
   last_step_.emplace(raw);
   const StepPath& step = *last_step_;
-  hop_.apex_y = std::max(hop_.apex_y, step.highest_y());
+  // The apex so far; if the step ends in an impact, only its part before
+  // the contact counts (set below).
+  const double apex_before_step = hop_.apex_y;
+  double top_time = raw.t0;
+  const double step_top = step.highest_y(&top_time);
+  hop_.apex_y = std::max(hop_.apex_y, step_top);
   if (hop_.apex_y > max_height) {
     return finish(HopOutcome::Invalid,
                   "the grain rose above " + std::to_string(max_height) +
@@ -283,6 +298,12 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
       state_.omega = collision.impact.omega_after;
       hop_.x_end = touching.position.x();
       hop_.duration = t_ - hop_.t_start;
+      // A grain that strikes a sphere while still rising has its apex at
+      // the contact, not where the step's path would have gone after it.
+      if (top_time > contact->time) {
+        hop_.apex_y = std::max({apex_before_step, step.position(raw.t0).y(),
+                                step.position(contact->time).y()});
+      }
       const bool short_hop =
           std::abs(hop_.x_end - hop_.x_start) < limits.short_hop_ratio * diameter;
       short_hops_ = short_hop ? short_hops_ + 1 : 0;
