@@ -249,6 +249,29 @@ TEST(Saltation, GoldenHashOfASeededEnsemble) {
   EXPECT_EQ(hash, 0xe5acdbbb519d83f7ULL) << std::hex << hash;
 }
 
+TEST(Saltation, AGrainThatPassesThroughTheBedIsReported) {
+  // End-of-step tests with 10 ms steps (6 D of travel a step) step over
+  // contacts: a grain whose centre falls below every sphere has passed
+  // through the bed, and its hop ends as invalid at once, not after
+  // falling for max_hop_duration.
+  Scene scene = default_scene();
+  scene.numerics.integrator = IntegratorKind::ExplicitEuler;
+  scene.numerics.step = 1e-2;
+  scene.numerics.contact = ContactDetection::EndOfStep;
+  scene.run.hops = 20;
+  int passed_through = 0;
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    TrajectoryResult result;
+    const Recorder r = run(scene, k, &result);
+    if (result.final_outcome == HopOutcome::Invalid &&
+        result.message.find("passed through the bed") != std::string::npos) {
+      ++passed_through;
+      EXPECT_LT(r.hops.back().duration, 1.0) << result.message;
+    }
+  }
+  EXPECT_GT(passed_through, 0);
+}
+
 TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
   // A copy taken mid-flight (section, Basset history, step size and all)
   // and advanced by the same calls as the original stays equal to it.
