@@ -31,7 +31,8 @@ add_library(saltbed_core
   src/section_study.cpp
   src/shields.cpp
   src/table1.cpp
-  src/trajectory_stepper.cpp)
+  src/trajectory_stepper.cpp
+  src/accuracy_study.cpp)
 add_library(saltbed::core ALIAS saltbed_core)
 
 target_include_directories(saltbed_core

@@ -19,7 +19,8 @@ add_library(saltbed_render
   src/figures/fig7_contact_frame.cpp
   src/figures/statistics_figure.cpp
   src/figures/table1_figure.cpp
-  src/figures/trajectory_figure.cpp)
+  src/figures/trajectory_figure.cpp
+  src/figures/work_precision_figure.cpp)
 add_library(saltbed::render ALIAS saltbed_render)
 target_include_directories(saltbed_render PUBLIC include)
 target_link_libraries(saltbed_render

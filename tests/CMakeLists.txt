@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(saltbed_tests
+  test_accuracy_study.cpp
   test_basset.cpp
   test_bed_generator.cpp
   test_collision.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "saltbed/accuracy_study.hpp"
 #include "saltbed/render/cairo_canvas.hpp"
 #include "saltbed/render/canvas.hpp"
 #include "saltbed/scene.hpp"
@@ -56,5 +57,10 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context);
 void draw_table1(Canvas& canvas, const FigureContext& context);
 void draw_trajectory(Canvas& canvas, const FigureContext& context);
 void draw_statistics(Canvas& canvas, const FigureContext& context);
+
+// The work-precision figure of an accuracy study (`saltbed accuracy`),
+// drawn from the study's results (not a function of a seed: its time axis
+// is measured).
+void draw_work_precision(Canvas& canvas, const AccuracyStudy& study, std::string_view title);
 
 }  // namespace saltbed::render
