@@ -249,6 +249,19 @@ TEST(Saltation, GoldenHashOfASeededEnsemble) {
   EXPECT_EQ(hash, 0xe5acdbbb519d83f7ULL) << std::hex << hash;
 }
 
+TEST(Saltation, SearchesEndBelowTheResolutionOfTime) {
+  // Paper sections at tolerance 1e-7: steps short enough that a
+  // trigger-search interval of 1e-12 of a step is finer than the spacing of
+  // doubles near t, where a bisection used to loop for ever (trajectory 4).
+  Scene scene = default_scene();
+  scene.section_start = SectionStart::Paper;
+  scene.numerics.tolerance = 1e-7;
+  scene.run.hops = 100;
+  TrajectoryResult result;
+  const Recorder r = run(scene, 4, &result);
+  EXPECT_EQ(r.hops.size(), 101u) << result.message;
+}
+
 TEST(Saltation, AGrainThatPassesThroughTheBedIsReported) {
   // End-of-step tests with 10 ms steps (6 D of travel a step) step over
   // contacts: a grain whose centre falls below every sphere has passed

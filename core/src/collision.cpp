@@ -13,34 +13,63 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Earliest t in [a, b] with f(t) = y(t) - level <= 0, given f(a) > 0. The
-// same proof as the contact search: f stays above the chord minus
-// |y''|max h^2 / 8.
-double earliest_below(const Path& path, double level, double a, double b, double fa, double fb,
-                      double min_interval) {
-  if (fb <= 0.0) {
-    // Bisection suffices here: the trigger time needs no more than the
-    // interval resolution, and it keeps f(b) <= 0 at the returned end.
-    while (b - a > min_interval) {
-      const double m = 0.5 * (a + b);
-      const double fm = path.position(m).y() - level;
-      if (fm <= 0.0) {
-        b = m;
-      } else {
-        a = m;
-      }
+// Subintervals the trigger search may examine. A path whose lowest point
+// runs parallel to the trigger level, a hair above it, keeps every bound
+// inconclusive down to the smallest interval, and the subdivision would
+// visit 2^40 of them; past this budget the search answers with the lowest
+// point it has seen, as if it reached the level there. Building a section
+// that early misses no contact: the section only has to exist in time.
+constexpr std::uint64_t kMaxTriggerIntervals = 100000;
+
+struct TriggerSearch {
+  const Path& path;
+  double level;
+  double min_interval;
+  std::uint64_t intervals = 0;
+  double lowest_t = 0.0;
+  double lowest_f = std::numeric_limits<double>::infinity();
+
+  void saw(double t, double f) {
+    if (f < lowest_f) {
+      lowest_f = f;
+      lowest_t = t;
     }
-    return b;
   }
-  const double h = b - a;
-  const double bound = std::min(fa, fb) - path.max_acceleration(a, b) * h * h / 8.0;
-  if (bound > 0.0 || h < min_interval) return kNaN;
-  const double m = 0.5 * (a + b);
-  const double fm = path.position(m).y() - level;
-  const double left = earliest_below(path, level, a, m, fa, fm, min_interval);
-  if (!std::isnan(left)) return left;
-  return earliest_below(path, level, m, b, fm, fb, min_interval);
-}
+
+  // Earliest t in [a, b] with f(t) = y(t) - level <= 0, given f(a) > 0. The
+  // same proof as the contact search: f stays above the chord minus
+  // |y''|max h^2 / 8.
+  double earliest_below(double a, double b, double fa, double fb) {
+    if (fb <= 0.0) {
+      // Bisection suffices here: the trigger time needs no more than the
+      // interval resolution, and it keeps f(b) <= 0 at the returned end.
+      while (b - a > min_interval) {
+        const double m = 0.5 * (a + b);
+        // No double between a and b: min_interval (a fraction of the step)
+        // can be finer than the resolution of t itself.
+        if (m <= a || m >= b) break;
+        const double fm = path.position(m).y() - level;
+        if (fm <= 0.0) {
+          b = m;
+        } else {
+          a = m;
+        }
+      }
+      return b;
+    }
+    const double h = b - a;
+    const double bound = std::min(fa, fb) - path.max_acceleration(a, b) * h * h / 8.0;
+    if (bound > 0.0 || h < min_interval) return kNaN;
+    if (++intervals > kMaxTriggerIntervals) return kNaN;
+    const double m = 0.5 * (a + b);
+    if (m <= a || m >= b) return kNaN;  // below the resolution of t
+    const double fm = path.position(m).y() - level;
+    saw(m, fm);
+    const double left = earliest_below(a, m, fa, fm);
+    if (!std::isnan(left)) return left;
+    return earliest_below(m, b, fm, fb);
+  }
+};
 
 }  // namespace
 
@@ -48,11 +77,12 @@ std::optional<double> first_time_at_or_below(const Path& path, double level, dou
                                              const ContactOptions& options) {
   const double f0 = path.position(t0).y() - level;
   if (f0 <= 0.0) return t0;
-  const double min_interval = options.min_interval_fraction * (t1 - t0);
-  const double t = earliest_below(path, level, t0, t1, f0, path.position(t1).y() - level,
-                                  min_interval);
-  if (std::isnan(t)) return std::nullopt;
-  return t;
+  TriggerSearch search{path, level, options.min_interval_fraction * (t1 - t0)};
+  const double t = search.earliest_below(t0, t1, f0, path.position(t1).y() - level);
+  if (!std::isnan(t)) return t;
+  // The budget ran out on a path that grazes the level: its lowest point.
+  if (search.intervals > kMaxTriggerIntervals) return search.lowest_t;
+  return std::nullopt;
 }
 
 std::optional<SectionContact> contact_on_path(const Path& path, double t_start, double t_limit,

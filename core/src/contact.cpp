@@ -56,6 +56,9 @@ class SphereSearch {
     if (lower_bound > 0.0) return std::numeric_limits<double>::quiet_NaN();
     if (h < min_interval_) return std::numeric_limits<double>::quiet_NaN();
     const double m = 0.5 * (a + b);
+    // No double between a and b: min_interval_ (a fraction of the step) can
+    // be finer than the resolution of t itself.
+    if (m <= a || m >= b) return std::numeric_limits<double>::quiet_NaN();
     const double gm = gap(m);
     const double left = earliest_root(a, m, ga, gm);
     if (!std::isnan(left)) return left;
