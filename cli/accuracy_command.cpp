@@ -28,8 +28,14 @@ struct AccuracyCommandOptions {
   std::string out = "accuracy";
   std::string assets = SALTBED_DEFAULT_ASSETS;
   bool quick = false;
-  // The recommendation's target: 95 % of hops within this hop-length error (D).
-  double length_target = 1e-4;
+  // The recommendation's target: 95 % of hops within this hop-length error
+  // (D). 3e-3 D is a twentieth of the standard error of the mean hop length
+  // of the default run (0.063 D over its 9930 hops): errors far below what
+  // the ensemble resolves.
+  double length_target = 3e-3;
+  std::uint64_t trajectories = 0;  // 0: the study's default (10, quick 4)
+  std::uint64_t hops = 0;          // 0: the study's default (100, quick 25)
+  std::string integrator;          // only this integrator's settings
 };
 
 void progress(std::size_t done, std::size_t total) {
@@ -91,6 +97,17 @@ void run_accuracy(const AccuracyCommandOptions& options) {
     study_options.hops = 25;
     study_options.repeats = 3;
     study_options.confirm_hops = 20;
+  }
+  if (options.trajectories > 0) study_options.trajectories = options.trajectories;
+  if (options.hops > 0) study_options.hops = options.hops;
+  if (!options.integrator.empty()) {
+    std::erase_if(study_options.settings, [&](const NumericsSetting& s) {
+      return !s.label().starts_with(options.integrator + " ");
+    });
+    if (study_options.settings.empty()) {
+      throw InputError("--integrator " + options.integrator +
+                       ": expected explicit_euler, rk4, dormand_prince or exponential_euler");
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   const AccuracyStudy study = run_accuracy_study(scene, study_options, progress);
@@ -180,6 +197,12 @@ void add_accuracy_command(CLI::App& app) {
   command->add_option("--target", options->length_target,
                       "hop-length error (D) the recommended setting keeps 95 % of hops within")
       ->capture_default_str();
+  command->add_option("--trajectories", options->trajectories,
+                      "reference trajectories (default 10, quick 4)");
+  command->add_option("--hops", options->hops, "hops compared per trajectory (default 100, quick 25)");
+  command->add_option("--integrator", options->integrator,
+                      "study only this integrator (explicit_euler, rk4, dormand_prince, "
+                      "exponential_euler)");
   command->add_option("--assets", options->assets, "the assets directory (font)")
       ->capture_default_str();
   command->callback([options] { run_accuracy(*options); });
