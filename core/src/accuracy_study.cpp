@@ -46,39 +46,6 @@ Scene with_numerics(const Scene& scene, const NumericsSetting& s) {
   return out;
 }
 
-// The end of one hop flown from a take-off copy.
-struct HopEnd {
-  bool impact = false;
-  HopRecord hop;
-  ImpactRecord record;
-};
-
-class FirstHop final : public SaltationObserver {
- public:
-  std::optional<HopRecord> hop;
-  std::optional<ImpactRecord> impact;
-  void on_impact(const ImpactRecord& i) override {
-    if (!hop) impact = i;
-  }
-  void on_hop(const HopRecord& h) override {
-    if (!hop) hop = h;
-  }
-};
-
-HopEnd fly_hop(const TrajectoryStepper& take_off, const SaltationSetup& setup,
-               const FlightModel& model) {
-  TrajectoryStepper stepper = take_off;
-  stepper.rebind(setup, model);
-  FirstHop first;
-  while (!first.hop && stepper.advance(first) != StepEvent::End) {
-  }
-  HopEnd end;
-  if (first.hop) end.hop = *first.hop;
-  end.impact = first.impact.has_value() && first.hop.has_value();
-  if (end.impact) end.record = *first.impact;
-  return end;
-}
-
 ErrorSummary summarize(std::vector<double> values) {
   ErrorSummary s;
   if (values.empty()) return s;
@@ -93,15 +60,15 @@ ErrorSummary summarize(std::vector<double> values) {
 }
 
 // Compares hops flown with one setting against the reference ends.
-AccuracyRow compare(const NumericsSetting& setting, const std::vector<HopEnd>& reference,
-                    const std::vector<HopEnd>& flown, double D, double u_star) {
+AccuracyRow compare(const NumericsSetting& setting, const std::vector<FlownHop>& reference,
+                    const std::vector<FlownHop>& flown, double D, double u_star) {
   AccuracyRow row;
   row.setting = setting;
   std::vector<double> length, apex, alpha, speed;
   std::uint64_t wrong = 0, evaluations = 0;
   for (std::size_t k = 0; k < flown.size(); ++k) {
-    const HopEnd& a = flown[k];
-    const HopEnd& r = reference[k];
+    const FlownHop& a = flown[k];
+    const FlownHop& r = reference[k];
     ++row.hops;
     evaluations += a.hop.evaluations;
     if (!a.impact) {
@@ -111,17 +78,17 @@ AccuracyRow compare(const NumericsSetting& setting, const std::vector<HopEnd>& r
     }
     length.push_back(std::abs(a.hop.length() - r.hop.length()) / D);
     apex.push_back(std::abs(a.hop.apex_y - r.hop.apex_y) / D);
-    alpha.push_back(std::abs(a.record.collision.impact.alpha - r.record.collision.impact.alpha) *
+    alpha.push_back(std::abs(a.impact->collision.impact.alpha - r.impact->collision.impact.alpha) *
                     kRadToDeg);
-    speed.push_back(std::abs(a.record.collision.before.velocity.norm() -
-                             r.record.collision.before.velocity.norm()) /
+    speed.push_back(std::abs(a.impact->collision.before.velocity.norm() -
+                             r.impact->collision.before.velocity.norm()) /
                     u_star);
     // A sphere is known by its drawn elevation and radius: a section built
     // during the hop sits relative to its trigger point, which moves with
     // the integration by far less than a diameter, so x differs in its last
     // bits even for the same sphere.
-    wrong += a.record.collision.bed.y != r.record.collision.bed.y ||
-             a.record.collision.bed.r != r.record.collision.bed.r;
+    wrong += a.impact->collision.bed.y != r.impact->collision.bed.y ||
+             a.impact->collision.bed.r != r.impact->collision.bed.r;
   }
   row.length = summarize(std::move(length));
   row.apex = summarize(std::move(apex));
@@ -136,15 +103,15 @@ AccuracyRow compare(const NumericsSetting& setting, const std::vector<HopEnd>& r
 
 // Flies every take-off with one setting `repeats` times; the ends of the
 // first pass and the median time per hop.
-std::vector<HopEnd> fly_all(const std::vector<TrajectoryStepper>& take_offs, std::size_t count,
+std::vector<FlownHop> fly_all(const std::vector<TrajectoryStepper>& take_offs, std::size_t count,
                             const SaltationSetup& setup, const FlightModel& model, int repeats,
                             double& seconds_per_hop) {
-  std::vector<HopEnd> ends;
+  std::vector<FlownHop> ends;
   std::vector<double> times;
   for (int r = 0; r < std::max(1, repeats); ++r) {
     const auto start = Clock::now();
     for (std::size_t k = 0; k < count; ++k) {
-      HopEnd end = fly_hop(take_offs[k], setup, model);
+      FlownHop end = fly_hop(take_offs[k], setup, model);
       if (r == 0) ends.push_back(std::move(end));
     }
     times.push_back(std::chrono::duration<double>(Clock::now() - start).count() /
@@ -207,12 +174,12 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
   const double u_star = reference_model.shear_velocity();
 
   AccuracyStudy study;
-  const std::vector<HopEnd> reference =
+  const std::vector<FlownHop> reference =
       fly_all(take_offs, take_offs.size(), reference_setup, reference_model, options.repeats,
               study.reference_seconds_per_hop);
   // Keep only the take-offs whose reference hop ends in an impact.
   std::vector<TrajectoryStepper> kept;
-  std::vector<HopEnd> kept_reference;
+  std::vector<FlownHop> kept_reference;
   std::uint64_t reference_evaluations = 0;
   for (std::size_t k = 0; k < reference.size(); ++k) {
     if (!reference[k].impact) continue;
@@ -232,7 +199,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
     const SaltationSetup setup(s, reference_setup);
     const FlightModel model(s);
     double seconds = 0.0;
-    const std::vector<HopEnd> ends =
+    const std::vector<FlownHop> ends =
         fly_all(kept, kept.size(), setup, model, options.repeats, seconds);
     AccuracyRow row = compare(setting, kept_reference, ends, D, u_star);
     row.seconds_per_hop = seconds;
@@ -248,8 +215,8 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
   const FlightModel model(s);
   const std::size_t count = std::min<std::size_t>(kept.size(), options.confirm_hops);
   double seconds = 0.0;
-  const std::vector<HopEnd> ends = fly_all(kept, count, setup, model, 1, seconds);
-  const std::vector<HopEnd> first_reference(kept_reference.begin(),
+  const std::vector<FlownHop> ends = fly_all(kept, count, setup, model, 1, seconds);
+  const std::vector<FlownHop> first_reference(kept_reference.begin(),
                                             kept_reference.begin() + static_cast<long>(count));
   study.confirmation = compare(confirm, first_reference, ends, D, u_star);
   study.confirmation.seconds_per_hop = seconds;

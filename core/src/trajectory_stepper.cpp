@@ -381,4 +381,24 @@ bool TrajectoryStepper::same_state(const TrajectoryStepper& other) const {
          integrator_->next_step() == other.integrator_->next_step() && same_history;
 }
 
+FlownHop fly_hop(const TrajectoryStepper& take_off, const SaltationSetup& setup,
+                 const FlightModel& model) {
+  TrajectoryStepper stepper = take_off;
+  stepper.rebind(setup, model);
+  // The first hop reported is this one; its impact comes just before it.
+  struct FirstHop final : SaltationObserver {
+    std::optional<HopRecord> hop;
+    std::optional<ImpactRecord> impact;
+    void on_impact(const ImpactRecord& i) override {
+      if (!hop) impact = i;
+    }
+    void on_hop(const HopRecord& h) override {
+      if (!hop) hop = h;
+    }
+  } first;
+  while (!first.hop && stepper.advance(first) != StepEvent::End) {
+  }
+  return {first.hop.value_or(stepper.hop()), first.hop ? first.impact : std::nullopt};
+}
+
 }  // namespace saltbed

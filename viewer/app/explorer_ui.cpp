@@ -477,7 +477,7 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("Dormand-Prince at tolerance %.0e with located contacts, from the same "
                      "take-off over the same bed",
-                     explorer::kReferenceTolerance);
+                     kReferenceTolerance);
   ImGui::PopStyleColor();
   if (state.playing) {
     ImGui::TextDisabled("(computed when paused)");

@@ -402,34 +402,22 @@ const ReferenceComparison& Session::reference_comparison() {
   tight.numerics.tolerance = kReferenceTolerance;
   tight.numerics.contact = ContactDetection::Located;
   const Segment reference(tight, segment_at(position_), position_, hop.record.hop);
-  TrajectoryStepper stepper = *cursor_;
+  const FlownHop flown = fly_hop(*cursor_, reference.setup, reference.model);
   go_to(keep);
-  stepper.rebind(reference.setup, reference.model);
-  struct Catch final : SaltationObserver {
-    std::optional<ImpactRecord> impact;
-    std::optional<HopRecord> hop;
-    void on_impact(const ImpactRecord& i) override { impact = i; }
-    void on_hop(const HopRecord& h) override {
-      if (!hop) hop = h;
-    }
-  } caught;
-  while (!caught.hop && stepper.advance(caught) != StepEvent::End) {
-  }
-  if (!caught.hop || !caught.impact || caught.hop->outcome == HopOutcome::StepLimit ||
-      caught.hop->outcome == HopOutcome::Invalid) {
+  if (!flown.impact) {
     reference_->message = "the reference run did not end the hop in an impact";
     return *reference_;
   }
-  const ImpactRecord& ref = *caught.impact;
+  const ImpactRecord& ref = *flown.impact;
   reference_->compared = true;
-  reference_->length_error = std::abs(hop.record.length() - caught.hop->length());
-  reference_->apex_error = std::abs(hop.record.apex_y - caught.hop->apex_y);
+  reference_->length_error = std::abs(hop.record.length() - flown.hop.length());
+  reference_->apex_error = std::abs(hop.record.apex_y - flown.hop.apex_y);
   reference_->alpha_error = std::abs(actual.collision.impact.alpha - ref.collision.impact.alpha);
   reference_->speed_error = std::abs(actual.collision.before.velocity.norm() -
                                      ref.collision.before.velocity.norm());
   reference_->same_sphere = actual.collision.bed.x == ref.collision.bed.x &&
                             actual.collision.bed.y == ref.collision.bed.y;
-  reference_->reference_evaluations = caught.hop->evaluations;
+  reference_->reference_evaluations = flown.hop.evaluations;
   return *reference_;
 }
 

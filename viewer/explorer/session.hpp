@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "explorer/history.hpp"
+#include "saltbed/accuracy_study.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/scene.hpp"
@@ -60,7 +61,8 @@ struct Segment {
 };
 
 // The error of the hop at the cursor against a far tighter reference
-// (kReferenceTolerance, located contacts) from the same take-off and bed.
+// (Dormand-Prince at kReferenceTolerance of accuracy_study.hpp, located
+// contacts) from the same take-off and bed.
 struct ReferenceComparison {
   std::uint64_t hop = 0;
   bool compared = false;       // both runs ended the hop with an impact
@@ -72,8 +74,6 @@ struct ReferenceComparison {
   bool same_sphere = true;     // the first contact is with the same bed sphere
   std::uint64_t reference_evaluations = 0;
 };
-// Dormand-Prince tolerance of the reference: six orders below the default.
-inline constexpr double kReferenceTolerance = 1e-12;
 
 class Session {
  public:
@@ -112,7 +112,6 @@ class Session {
   std::uint64_t position() const { return position_; }
   std::uint64_t frontier_position() const { return frontier_position_; }
   bool frontier_finished() const { return frontier_->finished(); }
-  const TrajectoryResult& frontier_result() const { return frontier_->result(); }
   const History& history() const { return history_; }
   const SessionLimits& limits() const { return limits_; }
   std::uint64_t trajectory() const { return trajectory_; }

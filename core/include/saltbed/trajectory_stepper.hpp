@@ -65,9 +65,6 @@ class TrajectoryStepper {
   const FlightState& state() const { return state_; }
   // The hop in progress (its record so far: start, steps, apex).
   const HopRecord& hop() const { return hop_; }
-  // The step path of the most recent step (none before the first step of a
-  // hop); its end is state() unless the step ended in an impact.
-  const std::optional<StepPath>& last_step() const { return last_step_; }
   const std::optional<Section>& section() const { return section_; }
   std::uint64_t sections_built() const { return sections_built_; }
 
@@ -95,5 +92,16 @@ class TrajectoryStepper {
   TrajectoryResult result_;
   bool finished_ = false;
 };
+
+// The hop that starts at `take_off` (a stepper with no step taken in its
+// hop) flown to its end with another setup and model over the same section:
+// the work-precision study and the explorer's reference compare hops this
+// way.
+struct FlownHop {
+  HopRecord hop;
+  std::optional<ImpactRecord> impact;  // when the hop ended in an impact
+};
+FlownHop fly_hop(const TrajectoryStepper& take_off, const SaltationSetup& setup,
+                 const FlightModel& model);
 
 }  // namespace saltbed
