@@ -17,7 +17,7 @@ saltbed::Scene default_scene() {
   return saltbed::load_scene(SALTBED_ASSETS_DIR "/scenes/default.toml");
 }
 
-// Argument: 0 Dormand-Prince (tolerance 1e-6), 1 RK4, 2 explicit Euler,
+// Argument: 0 Dormand-Prince (the scene's tolerance, 1e-7), 1 RK4, 2 explicit Euler,
 // 3 exponential Euler (fixed steps of 1e-4 s).
 void BM_Hop(benchmark::State& state) {
   saltbed::Scene scene = default_scene();

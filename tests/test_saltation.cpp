@@ -246,7 +246,7 @@ TEST(Saltation, GoldenHashOfASeededEnsemble) {
       hash = fnv1a(hash, v.data(), 2 * sizeof(double));
     }
   }
-  EXPECT_EQ(hash, 0xe5acdbbb519d83f7ULL) << std::hex << hash;
+  EXPECT_EQ(hash, 0x7da6c804755e2bfaULL) << std::hex << hash;
 }
 
 TEST(Saltation, SearchesEndBelowTheResolutionOfTime) {

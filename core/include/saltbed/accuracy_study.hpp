@@ -34,7 +34,7 @@ inline constexpr double kConfirmStep = 1e-5;
 struct NumericsSetting {
   IntegratorKind integrator = IntegratorKind::DormandPrince;
   ContactDetection contact = ContactDetection::Located;
-  double parameter = 1e-6;  // tolerance (Dormand-Prince) or step (s)
+  double parameter = 1e-7;  // tolerance (Dormand-Prince) or step (s)
   std::string label() const;  // "dormand_prince tol 1e-06 located"
 };
 
