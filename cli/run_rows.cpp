@@ -104,13 +104,21 @@ void write_collision_row(std::ostream& out, const ImpactRecord& record) {
   const CollisionRecord& c = record.collision;
   const ImpactResult& i = c.impact;
   out << record.trajectory << ',' << record.hop << ',' << n(c.time) << ','
-      << n(c.before.position.x()) << ',' << n(c.before.position.y()) << ',' << n(c.bed.x) << ','
-      << n(c.bed.y) << ',' << n(c.bed.r) << ',' << n(i.alpha) << ',' << n(i.contact_point.x())
-      << ',' << n(i.contact_point.y()) << ',' << n(i.normal.x()) << ',' << n(i.normal.y()) << ','
+      << n(c.before.position.x()) << ',' << n(c.before.position.y()) << ',';
+  if (c.has_geometry) {
+    out << n(c.bed.x) << ',' << n(c.bed.y) << ',' << n(c.bed.r) << ',' << n(i.alpha) << ','
+        << n(i.contact_point.x()) << ',' << n(i.contact_point.y()) << ',' << n(i.normal.x())
+        << ',' << n(i.normal.y()) << ',';
+  } else {
+    // No contact geometry (Lee & Hsu): the eight geometry columns are empty.
+    out << ",,,,,,,,";
+  }
+  out
       << n(c.before.velocity.x()) << ',' << n(c.before.velocity.y()) << ',' << n(c.before.omega)
       << ',' << n(i.velocity_after.x()) << ',' << n(i.velocity_after.y()) << ','
       << n(i.omega_after) << ',' << n(i.v_n_before) << ',' << n(i.v_tau_before) << ','
-      << n(i.v_tau_contact_before) << ',' << impact_mode_name(i.mode) << ','
+      << n(i.v_tau_contact_before) << ',' << (c.has_geometry ? impact_mode_name(i.mode) : "takeoff")
+      << ','
       << n(i.normal_impulse) << ',' << n(i.tangential_impulse) << ',' << n(i.energy_before)
       << ',' << n(i.energy_after) << ',' << n(record.penetration) << '\n';
 }
@@ -158,12 +166,17 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
 nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv) {
   RunningStats alpha, rebound_vx, rebound_vy;
   std::vector<std::uint64_t> alpha_histogram(kAlphaBins, 0);
-  std::uint64_t stick = 0, slip = 0;
+  std::uint64_t stick = 0, slip = 0, takeoff = 0;
   for_each_row(collisions_csv, kCollisionColumns, [&](const auto& f, auto number_of) {
-    const double a = number_of(kCollisionAlpha);
-    alpha.add(a);
     rebound_vx.add(number_of(kCollisionVxAfter));
     rebound_vy.add(number_of(kCollisionVyAfter));
+    // A fixed take-off (Lee & Hsu) has no collision angle and no mode.
+    if (f[kCollisionMode] == "takeoff") {
+      ++takeoff;
+      return;
+    }
+    const double a = number_of(kCollisionAlpha);
+    alpha.add(a);
     const double degrees = a * 180.0 / std::numbers::pi;
     const int bin = static_cast<int>(std::floor((degrees + 90.0) / (180.0 / kAlphaBins)));
     alpha_histogram[static_cast<std::size_t>(std::clamp(bin, 0, kAlphaBins - 1))] += 1;
@@ -172,7 +185,8 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv)
   std::vector<double> edges;
   for (int k = 0; k <= kAlphaBins; ++k) edges.push_back(-90.0 + k * 180.0 / kAlphaBins);
   const double impacts = static_cast<double>(stick + slip);
-  return {{"count", stick + slip},
+  return {{"count", stick + slip + takeoff},
+          {"fixed_takeoffs", takeoff},
           {"alpha", stats_json(alpha, 1.0)},
           {"alpha_histogram_degrees", {{"edges", edges}, {"counts", alpha_histogram}}},
           {"rebound_vx", stats_json(rebound_vx, 1.0)},

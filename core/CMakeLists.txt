@@ -13,6 +13,7 @@ find_path(SALTBED_RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED
 
 add_library(saltbed_core
   src/bed_generator.cpp
+  src/bed_model.cpp
   src/basset.cpp
   src/bed_statistics.cpp
   src/collision.cpp

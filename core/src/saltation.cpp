@@ -48,15 +48,22 @@ SaltationSetup::SaltationSetup(const Scene& scene, const SaltationLimits& limits
   scene_.bed.validate();
   section_.bed = scene_.bed;
   section_.start = scene_.section_start;
+  section_.model = has_bed_spheres(scene_.bed_model.model) ? scene_.bed_model.model
+                                                           : BedModel::Kharlamov;
   section_.segment_length = segment_length;
   section_.validate();
+  validate(scene_.bed_model);
   grain_.radius = 0.5 * scene_.particle.diameter;
   grain_.density = scene_.particle.density;
   grain_.validate();
   scene_.collision.validate();
   // The paper's algorithm builds its section at 3 sigma_y; saltbed's
   // default at the highest top a sphere can have, so no contact is missed.
-  trigger_height_ = scene_.section_start == SectionStart::Paper
+  // The other models: the highest top of their spheres, or their impact
+  // level (bed_model.hpp).
+  trigger_height_ = scene_.bed_model.model != BedModel::Kharlamov
+                        ? model_reachable_top(scene_.bed_model, scene_.bed)
+                    : scene_.section_start == SectionStart::Paper
                         ? paper_trigger_height(scene_.bed)
                         : reachable_top_height(scene_.bed);
   const double submerged = scene_.particle.density / scene_.fluid.density - 1.0;

@@ -337,6 +337,24 @@ const std::vector<KeySpec>& key_specs() {
           "bed.section_start", "start of each local bed section: stationary or paper",
           [](const Scene& s) { return section_start_name(s.section_start); },
           [](Scene& s, std::string_view n) { s.section_start = parse_section_start(n); }),
+      choice_key(
+          "bed.model",
+          "bed and collision model: kharlamov (the paper), sekine_kikkawa, nino_garcia, "
+          "loukertchenko or lee_hsu (docs/models.md)",
+          [](const Scene& s) { return bed_model_name(s.bed_model.model); },
+          [](Scene& s, std::string_view n) { s.bed_model.model = parse_bed_model(n); }),
+      optional_real_key("bed.impact_level",
+                        "level models: elevation (m) of the bed surface the grain's lowest "
+                        "point reaches at an impact; bed.mean_diameter / 2 when not given",
+                        SALTBED_MEMBER(std::optional<double>, bed_model.impact_level)),
+      real_key("bed.neighbour_spacing_ratio",
+               "nino_garcia: distance to the shielding upstream neighbour / d_mean "
+               "(dimensionless), > 0",
+               SALTBED_MEMBER(double, bed_model.neighbour_spacing_ratio)),
+      real_key("bed.placement_segment_ratio",
+               "loukertchenko: length of the bed particle's placement segment / d_mean "
+               "(dimensionless), > 0",
+               SALTBED_MEMBER(double, bed_model.placement_segment_ratio)),
 
       real_key("collision.restitution", "e (dimensionless), in [0, 1]",
                SALTBED_MEMBER(double, collision.restitution)),
@@ -347,6 +365,11 @@ const std::vector<KeySpec>& key_specs() {
       real_key("collision.gamma",
                "share of the added mass taking part in the impact (dimensionless), >= 0",
                SALTBED_MEMBER(double, collision.gamma)),
+      real_key("collision.takeoff_speed_ratio",
+               "lee_hsu: take-off speed / u* (dimensionless), > 0",
+               SALTBED_MEMBER(double, bed_model.takeoff_speed_ratio)),
+      real_key("collision.takeoff_angle", "lee_hsu: take-off angle (rad), in (0, pi/2)",
+               SALTBED_MEMBER(double, bed_model.takeoff_angle)),
 
       boolean_key("effects.drag", "drag force", SALTBED_MEMBER(bool, effects.drag)),
       boolean_key("effects.lift", "shear lift force", SALTBED_MEMBER(bool, effects.lift)),
@@ -772,6 +795,27 @@ void validate_flow(const Scene& scene, const Where& where) {
   }
 }
 
+void validate_bed_model(const Scene& scene, const Where& where) {
+  const BedModelParameters& m = scene.bed_model;
+  if (m.impact_level) require_finite(where, "bed.impact_level", *m.impact_level, "m");
+  require_positive(where, "bed.neighbour_spacing_ratio", m.neighbour_spacing_ratio,
+                   "dimensionless");
+  require_positive(where, "bed.placement_segment_ratio", m.placement_segment_ratio,
+                   "dimensionless");
+  require_positive(where, "collision.takeoff_speed_ratio", m.takeoff_speed_ratio,
+                   "dimensionless");
+  if (!(m.takeoff_angle > 0.0 && m.takeoff_angle < 0.5 * std::numbers::pi)) {
+    fail(where, "collision.takeoff_angle",
+         "must be in (0, pi/2) (rad), got " + show(m.takeoff_angle));
+  }
+  if (m.model != BedModel::Kharlamov && scene.run.stage != RunStage::Saltation) {
+    fail(where, "bed.model",
+         "is " + toml_string(bed_model_name(m.model)) +
+             ", but the bed and collision stages study the paper's bed only: use "
+             "\"kharlamov\" or run.stage = \"saltation\"");
+  }
+}
+
 void validate_choices(const Scene& scene, const Where& where) {
   for (const KeySpec& spec : key_specs()) {
     if (spec.kind == Kind::Choice && spec.choice_name(scene).empty()) {
@@ -816,6 +860,8 @@ void validate_impl(const Scene& scene, const Where& where) {
          }}}},
       // The draw bounds are not scene keys; a Scene built in code can break them.
       "bed");
+
+  validate_bed_model(scene, where);
 
   // parse_scene and set_scene_value keep these equal; a Scene built in code
   // must too, or flight and impact would see different fluids.
@@ -885,13 +931,15 @@ void validate_impl(const Scene& scene, const Where& where) {
   // reachable top (section.hpp); a grain starting below it could already
   // overlap a sphere that no section holds yet.
   const double radius = 0.5 * scene.particle.diameter;
-  const double lowest_start = reachable_top_height(scene.bed) + radius;
+  const double reach = std::max(reachable_top_height(scene.bed),
+                                model_reachable_top(scene.bed_model, scene.bed));
+  const double lowest_start = reach + radius;
   if (!(start.height >= lowest_start)) {
     fail(where, "run.start.height",
          "y = " + show(start.height) +
              " m starts the grain inside the bed's reach: the centre must be at least at the "
-             "highest top a bed sphere can have plus the grain radius, " +
-             show_short(reachable_top_height(scene.bed)) + " + " + show_short(radius) + " = " +
+             "highest top a bed sphere can have (or the impact level) plus the grain radius, " +
+             show_short(reach) + " + " + show_short(radius) + " = " +
              show_short(lowest_start) + " m");
   }
 }
@@ -1029,6 +1077,10 @@ std::string scene_to_toml(const Scene& scene) {
       continue;
     }
     if (spec.key == "flow.transport_stage" && !copy.flow.transport_stage) continue;
+    if (spec.key == "bed.impact_level" && !copy.bed_model.impact_level) {
+      out += "# impact_level: not given, bed.mean_diameter / 2\n";
+      continue;
+    }
     if (spec.key == "flow.roughness_height" && copy.flow.roughness_height == 0.0) {
       out += "# roughness_height: not given, bed.mean_diameter\n";
       continue;

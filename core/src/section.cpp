@@ -53,7 +53,8 @@ namespace {
 
 // The first sphere's x: uniform on a segment of length l ending at `end`.
 Interval start_segment_for(const SectionParameters& p, double anchor_x) {
-  const double end = p.start == SectionStart::Paper
+  // The lattice exists everywhere: it always starts upstream of the grain.
+  const double end = p.start == SectionStart::Paper && p.model == BedModel::Kharlamov
                          ? anchor_x
                          : anchor_x - p.warmup_diameters * p.bed.mean_diameter;
   return {end - p.segment_length, end};
@@ -72,11 +73,43 @@ Section::Section(const SectionParameters& parameters, double anchor_x, std::uint
     : parameters_((parameters.validate(), parameters)),
       anchor_x_(anchor_x),
       start_segment_(start_segment_for(parameters, anchor_x)),
-      max_radius_(parameters.bed.max_radius()),
-      generator_(parameters.bed, RandomStream(seed, StreamPurpose::SectionDraws, index_a, index_b),
-                 draw_first_x(start_segment_, seed, index_a, index_b)) {
-  spheres_.push_back(generator_.next());
+      max_radius_(parameters.model == BedModel::SekineKikkawa ? parameters.bed.mean_radius()
+                                                              : parameters.bed.max_radius()),
+      seed_(seed),
+      lattice_key_(index_a) {
+  if (!has_bed_spheres(parameters.model)) {
+    throw InputError("section: the bed model " + std::string(bed_model_name(parameters.model)) +
+                     " builds no bed section");
+  }
+  if (parameters.model == BedModel::SekineKikkawa) {
+    // One lattice for the whole trajectory: its origin uniform on [0, d_b),
+    // and the spheres from the first at or upstream of the stationary
+    // start segment's end, so that the section is complete near the anchor.
+    const double d = parameters.bed.mean_diameter;
+    RandomStream origin(seed, StreamPurpose::LatticeOrigin, index_a, 0);
+    lattice_origin_ = origin.next_uniform() * d;
+    next_index_ = static_cast<std::int64_t>(std::floor((start_segment_.hi - lattice_origin_) / d));
+    start_segment_ = {lattice_origin_ + static_cast<double>(next_index_) * d,
+                      lattice_origin_ + static_cast<double>(next_index_) * d};
+  } else {
+    generator_.emplace(parameters.bed,
+                       RandomStream(seed, StreamPurpose::SectionDraws, index_a, index_b),
+                       draw_first_x(start_segment_, seed, index_a, index_b));
+  }
+  spheres_.push_back(next_sphere());
   first_x_ = spheres_.front().x;
+}
+
+Sphere Section::next_sphere() {
+  if (generator_) return generator_->next();
+  // Sekine & Kikkawa: sphere i's elevation is a pure function of (seed,
+  // trajectory, i), so every section of a trajectory sees the same bed.
+  RandomStream stream(seed_, StreamPurpose::LatticeElevations, lattice_key_,
+                      static_cast<std::uint64_t>(next_index_));
+  const Sphere sphere = lattice_sphere(next_index_, lattice_origin_, stream.next_normal(),
+                                       parameters_.bed);
+  ++next_index_;
+  return sphere;
 }
 
 void Section::extend_to(double x, double grain_radius) {
@@ -89,7 +122,7 @@ void Section::extend_to(double x, double grain_radius) {
                        " spheres (max_spheres) would be needed to reach x = " +
                        std::to_string(x) + " from the anchor at " + std::to_string(anchor_x_));
     }
-    spheres_.push_back(generator_.next());
+    spheres_.push_back(next_sphere());
   }
 }
 
@@ -104,7 +137,7 @@ void Section::discard_upstream_of(double x, double grain_radius) {
 }
 
 double Section::complete_from(double grain_radius) const {
-  if (parameters_.start == SectionStart::Paper) {
+  if (parameters_.start == SectionStart::Paper && parameters_.model == BedModel::Kharlamov) {
     return std::max(-std::numeric_limits<double>::infinity(), discarded_up_to_);
   }
   // Spheres upstream of the first built would lie at x < first.x with a

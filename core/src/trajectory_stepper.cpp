@@ -8,6 +8,7 @@
 
 #include "saltbed/contact.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/random_stream.hpp"
 
 namespace saltbed {
 
@@ -188,6 +189,20 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
                       " s (numerics.max_hop_duration): the grain is suspended",
                   observer);
   }
+  const bool level_model = !has_bed_spheres(scene.bed_model.model);
+  const double level_centre = setup_->trigger_height() + r;  // level models' impact height
+  if (level_model && hop_.steps == 0 && hop_.hop > 0 && state_.velocity.y() <= 0.0) {
+    // A rebound that still descends: no bed geometry stops it, so the grain
+    // collides again at once, with a new draw (a hop of zero length; the
+    // short-hop rule of SaltationLimits brings a grain that keeps doing
+    // this to rest).
+    GrainState before{state_.position, state_.velocity, state_.omega};
+    try {
+      return complete_impact(level_collision(t_, before), state_.position, 0.0, observer);
+    } catch (const LimitError& e) {
+      return finish(HopOutcome::StepLimit, e.what(), observer);
+    }
+  }
   FlightStep raw;
   try {
     EvaluationMeter meter(model, hop_.evaluations);
@@ -234,6 +249,32 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
                   observer);
   }
   observer.on_step(index_, step);
+
+  if (level_model) {
+    // After an impact the grain starts at the level, rising: only a later
+    // descent through it is the next impact.
+    double from = raw.t0;
+    if (step.position(raw.t0).y() <= level_centre) from = std::max(from, top_time);
+    const std::optional<double> hit = first_time_at_or_below(step, level_centre, from, raw.t1);
+    if (hit && step.velocity(*hit).y() < 0.0) {
+      GrainState before{step.position(*hit), step.velocity(*hit), step.omega(*hit)};
+      if (top_time > *hit) {
+        hop_.apex_y = std::max({apex_before_step, step.position(raw.t0).y(), before.position.y()});
+      }
+      CollisionRecord collision;
+      try {
+        collision = level_collision(*hit, before);
+      } catch (const LimitError& e) {
+        return finish(HopOutcome::StepLimit, e.what(), observer);
+      }
+      return complete_impact(std::move(collision), before.position, 0.0, observer);
+    }
+    t_ = raw.t1;
+    state_ = raw.end;
+    rate_ = raw.end_rate;
+    if (history_) history_->commit(t_, model.fluid_velocity(state_.position) - state_.velocity);
+    return StepEvent::Flight;
+  }
 
   // The section: built when the grain descends into reach of the bed.
   double search_from = raw.t0;
@@ -289,55 +330,14 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
         collision.section = {section_->parameters().start, section_->anchor_x(),
                              section_->start_segment(), section_->spheres()};
       }
-      // The impact ends the hop.
-      const Eigen::Vector2d collision_position = collision.before.position;
-      const Eigen::Vector2d velocity_before = collision.before.velocity;
-      t_ = contact->time;
-      state_.position = touching.position;
-      state_.velocity = collision.impact.velocity_after;
-      state_.omega = collision.impact.omega_after;
-      hop_.x_end = touching.position.x();
-      hop_.duration = t_ - hop_.t_start;
       // A grain that strikes a sphere while still rising has its apex at
       // the contact, not where the step's path would have gone after it.
       if (top_time > contact->time) {
         hop_.apex_y = std::max({apex_before_step, step.position(raw.t0).y(),
                                 step.position(contact->time).y()});
       }
-      const bool short_hop =
-          std::abs(hop_.x_end - hop_.x_start) < limits.short_hop_ratio * diameter;
-      short_hops_ = short_hop ? short_hops_ + 1 : 0;
-      const bool at_rest = state_.velocity.norm() < setup_->rest_speed() ||
-                           short_hops_ >= limits.short_hops_for_rest;
-      hop_.outcome = at_rest ? HopOutcome::Rest : HopOutcome::Impact;
-      ImpactRecord impact{index_, hop_.hop, std::move(collision), contact->overlap_at_start};
-      observer.on_impact(impact);
-      observer.on_hop(hop_);
-      ++result_.hops;
-      result_.steps += hop_.steps;
-      result_.evaluations += hop_.evaluations;
-      if (at_rest) {
-        result_.final_outcome = HopOutcome::Rest;
-        result_.message = "the grain came to rest after hop " + std::to_string(hop_.hop);
-        finished_ = true;
-        return StepEvent::End;
-      }
-      if (hop_.hop >= scene.run.hops) {
-        finished_ = true;
-        return StepEvent::End;
-      }
-      // The next hop starts at the impact.
-      start_hop(hop_.hop + 1);
-      EvaluationMeter meter(model, hop_.evaluations);
-      if (history_) {
-        // The flight up to the impact, then the jump of u_r at it: both
-        // parts of the history force (Lukerchenko et al. 2012).
-        history_->commit(t_, model.fluid_velocity(collision_position) - velocity_before);
-        history_->jump(t_, model.fluid_velocity(state_.position) - state_.velocity);
-      }
-      integrator_->restart();
-      rate_ = model.rate(t_, state_, history_.get());
-      return StepEvent::Impact;
+      return complete_impact(std::move(collision), touching.position, contact->overlap_at_start,
+                             observer);
     }
     // Touching without approaching (a graze): no impulse; fly on.
   }
@@ -349,6 +349,129 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
   // Out of reach of every sphere: the next descent meets a new section.
   if (section_ && state_.position.y() > level) section_.reset();
   return StepEvent::Flight;
+}
+
+StepEvent TrajectoryStepper::complete_impact(CollisionRecord collision,
+                                             const Eigen::Vector2d& touching, double penetration,
+                                             SaltationObserver& observer) {
+  const Scene& scene = setup_->scene();
+  const SaltationLimits& limits = setup_->limits();
+  const double diameter = scene.particle.diameter;
+  const Eigen::Vector2d collision_position = collision.before.position;
+  const Eigen::Vector2d velocity_before = collision.before.velocity;
+  t_ = collision.time;
+  state_.position = touching;
+  state_.velocity = collision.impact.velocity_after;
+  state_.omega = collision.impact.omega_after;
+  hop_.x_end = touching.x();
+  hop_.duration = t_ - hop_.t_start;
+  const bool short_hop = std::abs(hop_.x_end - hop_.x_start) < limits.short_hop_ratio * diameter;
+  short_hops_ = short_hop ? short_hops_ + 1 : 0;
+  const bool at_rest = state_.velocity.norm() < setup_->rest_speed() ||
+                       short_hops_ >= limits.short_hops_for_rest;
+  hop_.outcome = at_rest ? HopOutcome::Rest : HopOutcome::Impact;
+  ImpactRecord impact{index_, hop_.hop, std::move(collision), penetration};
+  observer.on_impact(impact);
+  observer.on_hop(hop_);
+  ++result_.hops;
+  result_.steps += hop_.steps;
+  result_.evaluations += hop_.evaluations;
+  if (at_rest) {
+    result_.final_outcome = HopOutcome::Rest;
+    result_.message = "the grain came to rest after hop " + std::to_string(hop_.hop);
+    finished_ = true;
+    return StepEvent::End;
+  }
+  if (hop_.hop >= scene.run.hops) {
+    finished_ = true;
+    return StepEvent::End;
+  }
+  // The next hop starts at the impact.
+  start_hop(hop_.hop + 1);
+  const FlightModel& model = *model_;
+  EvaluationMeter meter(model, hop_.evaluations);
+  if (history_) {
+    // The flight up to the impact, then the jump of u_r at it: both
+    // parts of the history force (Lukerchenko et al. 2012).
+    history_->commit(t_, model.fluid_velocity(collision_position) - velocity_before);
+    history_->jump(t_, model.fluid_velocity(state_.position) - state_.velocity);
+  }
+  integrator_->restart();
+  rate_ = model.rate(t_, state_, history_.get());
+  return StepEvent::Impact;
+}
+
+CollisionRecord TrajectoryStepper::level_collision(double t, const GrainState& before) const {
+  const Scene& scene = setup_->scene();
+  const BedModelParameters& m = scene.bed_model;
+  const GrainProperties& grain = setup_->grain();
+  const double r = grain.radius;
+  CollisionRecord collision;
+  collision.trigger_time = t;
+  collision.time = t;
+  collision.before = before;
+  if (m.model == BedModel::LeeHsu) {
+    // No impact law: the take-off is fixed (Lee & Hsu 1994), without spin.
+    const GrainInertia inertia = grain_inertia(grain, scene.collision);
+    const Eigen::Vector2d v = lee_hsu_takeoff(m, model_->shear_velocity());
+    ImpactResult& result = collision.impact;
+    result.normal = {0.0, 1.0};
+    result.tangent = {1.0, 0.0};
+    result.contact_point = before.position - Eigen::Vector2d(0.0, r);
+    result.v_n_before = before.velocity.y();
+    result.v_tau_before = before.velocity.x();
+    result.v_tau_contact_before = before.velocity.x() + r * before.omega;
+    result.velocity_after = v;
+    result.omega_after = 0.0;
+    result.v_n_after = v.y();
+    result.v_tau_after = v.x();
+    result.v_tau_contact_after = v.x();
+    const auto energy = [&inertia](const Eigen::Vector2d& u, double w) {
+      return 0.5 * inertia.effective_mass * u.squaredNorm() +
+             0.5 * inertia.moment_of_inertia * w * w;
+    };
+    result.energy_before = energy(before.velocity, before.omega);
+    result.energy_after = energy(v, 0.0);
+    result.inertia = inertia;
+    collision.bed = {before.position.x(), before.position.y() - r, 0.0};
+    collision.has_geometry = false;
+    return collision;
+  }
+  // The incidence below the horizontal, mirrored for a grain moving
+  // upstream so that the geometry is always that of a downstream descent.
+  const bool upstream = before.velocity.x() < 0.0;
+  const double theta = std::atan2(-before.velocity.y(), std::abs(before.velocity.x()));
+  RandomStream stream(scene.seed, StreamPurpose::LevelContacts, index_, hop_.hop);
+  const BedParameters& bed = scene.bed;
+  // A draw whose contact the grain does not approach (a graze to rounding,
+  // zeta within 1e-16 of 1) is drawn again; kMaxLevelDraws bounds it, and a
+  // radius r_b <= 0 (z < -1/sigma_r) is drawn again like the paper's beds.
+  constexpr int kMaxLevelDraws = 1000;
+  for (int attempt = 0; attempt < kMaxLevelDraws; ++attempt) {
+    LevelContact contact;
+    double bed_radius = bed.mean_radius();
+    if (m.model == BedModel::NinoGarcia) {
+      contact = nino_garcia_contact(theta, stream.next_uniform(), r + bed.mean_radius(),
+                                    m.neighbour_spacing_ratio * bed.mean_diameter);
+    } else {
+      const double z = stream.next_normal();
+      const double zeta = stream.next_uniform();
+      if (!(bed.mean_radius() + bed.radius_sd() * z > 0.0)) continue;
+      const DrawnContact drawn = loukertchenko_contact(
+          theta, z, zeta, r, bed, m.placement_segment_ratio * bed.mean_diameter);
+      contact = drawn.contact;
+      bed_radius = drawn.bed_radius;
+    }
+    if (upstream) contact.offset.x() = -contact.offset.x();
+    const Eigen::Vector2d centre = before.position - contact.offset;
+    collision.bed = {centre.x(), centre.y(), bed_radius};
+    if (before.velocity.dot(contact.offset) >= 0.0) continue;
+    collision.impact = resolve_impact(before, grain, collision.bed, scene.collision);
+    return collision;
+  }
+  throw LimitError("the " + std::string(bed_model_name(m.model)) + " model drew " +
+                   std::to_string(kMaxLevelDraws) +
+                   " collisions in a row that the grain does not approach");
 }
 
 bool TrajectoryStepper::same_state(const TrajectoryStepper& other) const {

@@ -25,6 +25,9 @@ enum class StreamPurpose : std::uint64_t {
   BedDraws = 1,        // radius and elevation draws of a bed
   SectionStart = 2,    // placement of a local section's first sphere
   SectionDraws = 3,    // radius and elevation draws of a local section
+  LatticeOrigin = 4,   // Sekine & Kikkawa: lattice origin of a trajectory
+  LatticeElevations = 5,  // Sekine & Kikkawa: (trajectory, sphere index)
+  LevelContacts = 6,   // level models: (trajectory, impact) draws
   Experiment = 100,    // statistical experiments (e.g. Fig. 4 Monte Carlo)
 };
 

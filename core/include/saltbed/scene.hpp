@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "saltbed/bed_model.hpp"
 #include "saltbed/bed_parameters.hpp"
 #include "saltbed/impulse_law.hpp"
 #include "saltbed/section.hpp"
@@ -150,6 +151,8 @@ struct Scene {
   // mean_diameter in m, sigma_r, elevations (eq. 1): the sand of the grain.
   BedParameters bed{.mean_diameter = 0.5e-3, .sigma_r = 0.3};
   SectionStart section_start = SectionStart::Stationary;
+  // The bed and collision model: the paper's, or one it reviews (bed_model.hpp).
+  BedModelParameters bed_model;
   ImpactParameters collision;       // restitution, frictions, gamma, C_M of the impact
   Effects effects;
   ForceParameters forces;

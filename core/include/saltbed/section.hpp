@@ -22,7 +22,10 @@
 #include <string_view>
 #include <vector>
 
+#include <optional>
+
 #include "saltbed/bed_generator.hpp"
+#include "saltbed/bed_model.hpp"
 #include "saltbed/bed_parameters.hpp"
 #include "saltbed/outline.hpp"
 #include "saltbed/sphere.hpp"
@@ -40,6 +43,10 @@ SectionStart parse_section_start(std::string_view name);
 
 struct SectionParameters {
   BedParameters bed;
+  // Kharlamov: the paper's dense bed; SekineKikkawa: the lattice of equal
+  // spheres (bed_model.hpp), one bed for the whole trajectory index_a. The
+  // level models build no section.
+  BedModel model = BedModel::Kharlamov;
   SectionStart start = SectionStart::Stationary;
   // l of eq. 5 (length unit of the bed), > 0: the length of the segment on
   // which the first sphere is placed, the mean dx of the bed. Table 1's value
@@ -78,7 +85,9 @@ double reachable_top_height(const BedParameters& bed);
 class Section {
  public:
   // A section under a grain at anchor_x; its random numbers come from the
-  // streams (seed, SectionStart / SectionDraws, index_a, index_b).
+  // streams (seed, SectionStart / SectionDraws, index_a, index_b), or for
+  // the lattice (seed, LatticeOrigin, index_a) and (seed,
+  // LatticeElevations, index_a, sphere index).
   Section(const SectionParameters& parameters, double anchor_x, std::uint64_t seed,
           std::uint64_t index_a, std::uint64_t index_b);
 
@@ -110,7 +119,13 @@ class Section {
   double anchor_x_;
   Interval start_segment_;
   double max_radius_;
-  BedGenerator generator_;
+  std::optional<BedGenerator> generator_;  // Kharlamov's bed
+  // The lattice: its origin, the stream key and the next sphere's index.
+  double lattice_origin_ = 0.0;
+  std::uint64_t seed_ = 0;
+  std::uint64_t lattice_key_ = 0;
+  std::int64_t next_index_ = 0;
+  Sphere next_sphere();
   std::vector<Sphere> spheres_;
   double first_x_ = 0.0;  // centre of the first sphere ever built
   double discarded_up_to_ = -std::numeric_limits<double>::infinity();

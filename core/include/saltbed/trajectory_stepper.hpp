@@ -74,6 +74,13 @@ class TrajectoryStepper {
  private:
   StepEvent finish(HopOutcome outcome, std::string message, SaltationObserver& observer);
   void start_hop(std::uint64_t number);
+  // The hop ends in `collision` with the grain at `touching`: records it,
+  // and starts the next hop or ends the trajectory.
+  StepEvent complete_impact(CollisionRecord collision, const Eigen::Vector2d& touching,
+                            double penetration, SaltationObserver& observer);
+  // Level models (bed_model.hpp): the collision of a grain whose lowest
+  // point reaches the impact level at time t in state `before`.
+  CollisionRecord level_collision(double t, const GrainState& before) const;
 
   const SaltationSetup* setup_;
   const FlightModel* model_;
