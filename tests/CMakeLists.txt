@@ -7,6 +7,7 @@ add_executable(saltbed_tests
   test_accuracy_study.cpp
   test_basset.cpp
   test_bed_generator.cpp
+  test_bed_model.cpp
   test_collision.cpp
   test_contact.cpp
   test_flight_integrator.cpp

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/bed_model.hpp"
 #include "saltbed/collision.hpp"
 #include "saltbed/parallel.hpp"
 #include "saltbed/path.hpp"
@@ -305,6 +306,122 @@ TEST_F(Stability, AMillionHopsWithoutDriftOrNaN) {
       << length[0].mean() << " vs " << length[1].mean();
   EXPECT_TRUE(within(apex[0], apex[1])) << apex[0].mean() << " vs " << apex[1].mean();
 }
+
+// The hard scenes that fly (not the collision stage, which studies the
+// paper's bed only) under each of the paper's rival models (bed_model.hpp):
+// finite values, no energy gain (except Lee & Hsu, whose fixed take-off
+// gives the grain the energy of 2 u*), no invalid state or step bound, and
+// the outcome each scene is built for where it does not depend on the bed.
+struct ModelCase {
+  BedModel model;
+  const char* scene;
+};
+
+class ModelStability : public ::testing::TestWithParam<ModelCase> {
+ protected:
+  void SetUp() override {
+    std::feclearexcept(FE_ALL_EXCEPT);
+    feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+  }
+  void TearDown() override { fedisableexcept(FE_ALL_EXCEPT); }
+};
+
+TEST_P(ModelStability, StaysSound) {
+  const ModelCase c = GetParam();
+  Scene scene = hard_scene(c.scene);
+  scene.bed_model.model = c.model;
+  const Outcomes o = run_scene(scene);
+  const std::string name = std::string(c.scene) + " " + std::string(bed_model_name(c.model));
+  EXPECT_EQ(o.checker.non_finite, 0u) << name;
+  EXPECT_EQ(o.checker.penetrations, 0u) << name;
+  if (c.model != BedModel::LeeHsu) {
+    EXPECT_EQ(o.checker.energy_gains, 0u) << name;
+  }
+  EXPECT_EQ(o.count(HopOutcome::Invalid) + o.count(HopOutcome::StepLimit), 0) << name;
+  const std::string scene_name = c.scene;
+  const int all = static_cast<int>(o.results.size());
+  // Still water: every grain settles, in bounded work.
+  if (scene_name == "pocket" || scene_name == "bounce_to_rest" || scene_name == "zero_flow") {
+    EXPECT_EQ(o.count(HopOutcome::Rest), all) << name;
+    for (const TrajectoryResult& r : o.results) EXPECT_LT(r.hops, 5000u) << name;
+  }
+  if (scene_name == "suspension") {
+    EXPECT_EQ(o.count(HopOutcome::Suspended), all) << name;
+  }
+  if (scene_name == "grazing" || scene_name == "extreme_radii") {
+    EXPECT_FALSE(o.checker.impacts.empty()) << name;
+  }
+}
+
+std::vector<ModelCase> model_cases() {
+  std::vector<ModelCase> cases;
+  for (BedModel model : {BedModel::SekineKikkawa, BedModel::NinoGarcia, BedModel::Loukertchenko,
+                         BedModel::LeeHsu}) {
+    for (const char* scene : {"grazing", "shallow_clip", "pocket", "bounce_to_rest", "zero_flow",
+                              "suspension", "fine_grain_big_step", "extreme_radii"}) {
+      cases.push_back({model, scene});
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(RivalModels, ModelStability, ::testing::ValuesIn(model_cases()),
+                         [](const auto& model_case) {
+                           return std::string(bed_model_name(model_case.param.model)) + "_" +
+                                  model_case.param.scene;
+                         });
+
+// The long run under each rival model: 10^5 hops (a tenth of the paper's
+// model's million, which dominates the suite's time) without NaN, energy
+// gain or drift between the halves.
+class ModelLongRun : public ModelStability {};
+
+TEST_P(ModelLongRun, AHundredThousandHopsWithoutDriftOrNaN) {
+  Scene scene = hard_scene("long_run");
+  scene.bed_model.model = GetParam().model;
+  constexpr std::uint64_t kHops = 100000;
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  Checker checker(scene.particle.diameter, false);
+  std::uint64_t total = 0;
+  for (std::uint64_t k = 0; k < scene.run.trajectories && total < kHops; ++k) {
+    total += simulate_trajectory(setup, model, k, checker).hops;
+  }
+  ASSERT_GE(total, kHops);
+  EXPECT_EQ(checker.non_finite + checker.penetrations, 0u);
+  if (GetParam().model != BedModel::LeeHsu) {
+    EXPECT_EQ(checker.energy_gains, 0u);
+  }
+  // Hops of one trajectory are correlated (and these trajectories are
+  // long: a half can be a single one), so each half's standard error comes
+  // from the means of kBatches consecutive batches of it, not from the
+  // hops as if independent.
+  constexpr std::size_t kBatches = 20;
+  RunningStats length[2];
+  const std::size_t half = checker.hop_sizes.size() / 2;
+  const std::size_t batch = half / kBatches;
+  ASSERT_GT(batch, 0u);
+  for (int h = 0; h < 2; ++h) {
+    for (std::size_t b = 0; b < kBatches; ++b) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < batch; ++k) sum += checker.hop_sizes[h * half + b * batch + k][0];
+      length[h].add(sum / static_cast<double>(batch));
+    }
+  }
+  const double se = std::hypot(length[0].standard_error(), length[1].standard_error());
+  // Lee & Hsu's hops are all one hop: se = 0 and the means agree to rounding.
+  EXPECT_LE(std::abs(length[0].mean() - length[1].mean()), 4.0 * se + 1e-12 * length[0].mean())
+      << length[0].mean() << " vs " << length[1].mean();
+}
+
+INSTANTIATE_TEST_SUITE_P(RivalModels, ModelLongRun,
+                         ::testing::Values(ModelCase{BedModel::SekineKikkawa, "long_run"},
+                                           ModelCase{BedModel::NinoGarcia, "long_run"},
+                                           ModelCase{BedModel::Loukertchenko, "long_run"},
+                                           ModelCase{BedModel::LeeHsu, "long_run"}),
+                         [](const auto& model_case) {
+                           return std::string(bed_model_name(model_case.param.model));
+                         });
 
 }  // namespace
 }  // namespace saltbed

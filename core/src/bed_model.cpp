@@ -120,7 +120,7 @@ DrawnContact loukertchenko_contact(double theta, double radius_deviate, double z
   // than the particle's shadow on the level of its centre).
   const double b_low = std::max(-R, R - segment_length * std::sin(theta));
   DrawnContact drawn;
-  drawn.contact = straight_path_contact(theta, b_low + zeta * (R - b_low), R);
+  drawn.contact = straight_path_contact(theta, R - zeta * (R - b_low), R);  // zeta = 0: a graze
   drawn.bed_radius = r_b;
   return drawn;
 }
