@@ -17,6 +17,7 @@ add_executable(saltbed
   bed_json.cpp
   collide_command.cpp
   run_command.cpp
+  run_scene.cpp
   section_command.cpp
   section_study_command.cpp
   table1_command.cpp)

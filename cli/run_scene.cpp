@@ -1,0 +1,311 @@
+#include "run_scene.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <future>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+#include <unistd.h>
+
+#include "output_file.hpp"
+#include "run_rows.hpp"
+#include "saltbed/bed_generator.hpp"
+#include "saltbed/collision.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/flight_model.hpp"
+#include "saltbed/parallel.hpp"
+#include "saltbed/scene_file.hpp"
+
+namespace saltbed::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+// Records of one trajectory, written to its own files so that trajectories
+// run in any order and are joined in trajectory order afterwards.
+class FileObserver final : public SaltationObserver {
+ public:
+  FileObserver(const fs::path& hops, const fs::path& collisions, std::atomic<std::uint64_t>& done)
+      : hops_(hops, std::ios::binary), collisions_(collisions, std::ios::binary), done_(done) {
+    if (!hops_ || !collisions_) throw std::runtime_error("cannot write " + hops.string());
+  }
+  void on_impact(const ImpactRecord& impact) override { write_collision_row(collisions_, impact); }
+  void on_hop(const HopRecord& hop) override {
+    write_hop_row(hops_, hop);
+    done_.fetch_add(1, std::memory_order_relaxed);
+  }
+  void close() {
+    hops_.close();
+    collisions_.close();
+    if (!hops_ || !collisions_) throw std::runtime_error("writing trajectory rows failed");
+  }
+
+ private:
+  std::ofstream hops_;
+  std::ofstream collisions_;
+  std::atomic<std::uint64_t>& done_;
+};
+
+// Appends `part` to `out` and deletes it.
+void append_and_remove(std::ostream& out, const fs::path& part) {
+  std::ifstream in(part, std::ios::binary);
+  copy_rest(out, in);
+  in.close();
+  fs::remove(part);
+}
+
+nlohmann::json effects_json(const Effects& e) {
+  return {{"drag", e.drag},       {"lift", e.lift},         {"added_mass", e.added_mass},
+          {"magnus", e.magnus},   {"rotation", e.rotation}, {"basset", e.basset}};
+}
+
+std::string stage_name(RunStage stage) {
+  switch (stage) {
+    case RunStage::Saltation: return "saltation";
+    case RunStage::Collision: return "collision";
+    case RunStage::Bed: return "bed";
+  }
+  return "unknown";
+}
+
+// One trajectory (or bed) of the scene's stage, written to its own files in
+// `partial`.
+void run_unit(const Scene& scene, const SaltationSetup* setup, std::uint64_t k,
+              const fs::path& partial, std::atomic<std::uint64_t>& done) {
+  const std::string stem = (partial / std::to_string(k)).string();
+  switch (scene.run.stage) {
+    case RunStage::Saltation: {
+      const FlightModel local(scene);  // force-evaluation counters are per thread
+      FileObserver observer(stem + ".hops.csv", stem + ".collisions.csv", done);
+      simulate_trajectory(*setup, local, k, observer);
+      observer.close();
+      return;
+    }
+    case RunStage::Collision: {
+      // A straight descent from the start state: nothing is integrated.
+      const StartState& start = scene.run.start;
+      const UniformlyAcceleratedPath path(Eigen::Vector2d(0.0, start.height), start.velocity);
+      const double below_every_centre = start.height + reachable_top_height(scene.bed);
+      const double t_limit = below_every_centre / -start.velocity.y();
+      const Grain grain{setup->grain(), start.omega};
+      const std::optional<CollisionRecord> record = collide_on_path(
+          path, 0.0, t_limit, grain, scene.collision, setup->section(), scene.seed, k, 0);
+      if (!record) throw LimitError("collision stage: trajectory " + std::to_string(k) +
+                                    " reached no bed sphere");
+      std::ofstream out(stem + ".collisions.csv", std::ios::binary);
+      write_collision_row(out, ImpactRecord{k, 0, *record, record->overlap_at_trigger});
+      if (!out) throw std::runtime_error("writing " + stem + ".collisions.csv failed");
+      done.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    case RunStage::Bed: {
+      BedGenerator generator(scene.bed, RandomStream(scene.seed, StreamPurpose::BedDraws, k, 0));
+      for (std::uint64_t i = 0; i < scene.run.hops; ++i) generator.next();
+      std::ofstream out(stem + ".beds.csv", std::ios::binary);
+      write_bed_row(out, k, generator.statistics(), scene.bed.mean_diameter);
+      if (!out) throw std::runtime_error("writing " + stem + ".beds.csv failed");
+      done.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+  }
+}
+
+void progress(std::uint64_t done, std::uint64_t total, double seconds) {
+  constexpr int kWidth = 30;
+  const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  const int filled = static_cast<int>(share * kWidth);
+  std::fprintf(stderr, "\r[%-*s] %3.0f%% %llu/%llu hops, %.0f hops/s ", kWidth,
+               std::string(static_cast<std::size_t>(filled), '#').c_str(), 100.0 * share,
+               static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
+               seconds > 0 ? static_cast<double>(done) / seconds : 0.0);
+}
+
+}  // namespace
+
+Scene load_scene_with_overrides(const std::string& file, const SceneOverrides& overrides) {
+  Scene scene = load_scene(file);
+  for (const std::string& assignment : overrides.set) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError("--set takes KEY=VALUE (for example effects.magnus=true), got '" +
+                       assignment + "'");
+    }
+    set_scene_value(scene, assignment.substr(0, equals), assignment.substr(equals + 1));
+  }
+  if (overrides.hops > 0) scene.run.hops = overrides.hops;
+  if (overrides.trajectories > 0) scene.run.trajectories = overrides.trajectories;
+  if (overrides.seed >= 0) scene.seed = static_cast<std::uint64_t>(overrides.seed);
+  validate_scene(scene, file);
+  return scene;
+}
+
+Shard parse_shard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    Shard shard;
+    shard.index = std::stoull(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    const std::string count = text.substr(slash + 1);
+    shard.count = std::stoull(count, &used);
+    if (used != count.size()) throw std::invalid_argument("count");
+    if (shard.count < 1 || shard.index >= shard.count) throw std::invalid_argument("range");
+    return shard;
+  } catch (const std::exception&) {
+    throw InputError("--shard must be K/N with 0 <= K < N (K counts from 0), got '" + text + "'");
+  }
+}
+
+void copy_rest(std::ostream& out, std::ifstream& in) {
+  // Streaming an empty rdbuf() would set out's failbit (no character
+  // inserted), so an empty rest is skipped.
+  if (in.peek() != std::ifstream::traits_type::eof()) out << in.rdbuf();
+}
+
+std::vector<std::string> stage_files(RunStage stage) {
+  switch (stage) {
+    case RunStage::Saltation: return {"hops.csv", "collisions.csv"};
+    case RunStage::Collision: return {"collisions.csv"};
+    case RunStage::Bed: return {"beds.csv"};
+  }
+  return {};
+}
+
+std::string stage_header(const std::string& file) {
+  if (file == "hops.csv") return kHopsHeader;
+  if (file == "collisions.csv") return kCollisionsHeader;
+  return kBedsHeader;
+}
+
+// Only the stages the scene calls for are set up (a bed study builds no
+// flow, a collision study integrates nothing).
+nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std::uint64_t first,
+                           std::uint64_t count, const fs::path& out) {
+  nlohmann::json summary = {{"scene", scene.name},
+                            {"stage", stage_name(scene.run.stage)},
+                            {"scene_toml", scene_to_toml(scene)},
+                            {"trajectories", {{"first", first}, {"count", count}}}};
+  if (scene.run.stage == RunStage::Bed) {
+    summary["statistics"] = summarize_beds(out / "beds.csv");
+    return summary;
+  }
+  std::optional<SaltationSetup> own_setup;
+  if (!setup) setup = &own_setup.emplace(scene);
+  summary["segment_length"] = setup->section().segment_length;
+  if (scene.run.stage == RunStage::Collision) {
+    summary["statistics"] = {{"impacts", summarize_collisions(out / "collisions.csv")}};
+    return summary;
+  }
+  const FlightModel model(scene);
+  summary["effects"] = effects_json(scene.effects);
+  summary["shear_velocity"] = model.shear_velocity();
+  summary["settling_velocity"] = model.settling_velocity();
+  nlohmann::json statistics =
+      summarize_hops(out / "hops.csv", scene.particle.diameter, model.shear_velocity());
+  statistics["impacts"] = summarize_collisions(out / "collisions.csv");
+  summary["statistics"] = statistics;
+  return summary;
+}
+
+void write_json(const fs::path& file, const nlohmann::json& json) {
+  OutputFile output(file.string());
+  output.stream() << json.dump(2) << '\n';
+  output.commit();
+}
+
+SceneRunResult run_scene(const Scene& scene, const fs::path& out, const SceneRunOptions& options) {
+  const Shard shard = options.shard;
+  if (shard.count > scene.run.trajectories) {
+    throw InputError("--shard " + options.shard_text + ": more shards than trajectories (" +
+                     std::to_string(scene.run.trajectories) + ")");
+  }
+  // Shard K takes a contiguous block, so joining the shards in order gives
+  // the rows of the unsplit run in the same order.
+  const std::uint64_t total = scene.run.trajectories;
+  const std::uint64_t first = shard.index * total / shard.count;
+  const std::uint64_t last = (shard.index + 1) * total / shard.count;
+
+  // The bed stage needs no section, grain or flow.
+  std::optional<SaltationSetup> setup;
+  if (scene.run.stage != RunStage::Bed) setup.emplace(scene);
+  fs::create_directories(out);
+  const fs::path partial = out / (".partial-" + std::to_string(::getpid()));
+  fs::create_directories(partial);
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  std::atomic<std::uint64_t> done{0};
+  const std::uint64_t expected_rows = scene.run.stage == RunStage::Saltation
+                                          ? (last - first) * (scene.run.hops + 1)
+                                          : last - first;
+  const auto start = std::chrono::steady_clock::now();
+  std::exception_ptr failure;
+  std::promise<void> finished;
+  std::future<void> finished_future = finished.get_future();
+  std::thread worker([&] {
+    try {
+      parallel_for(last - first, options.threads, [&](std::size_t k) {
+        if (g_interrupted.load()) return;
+        run_unit(scene, setup ? &*setup : nullptr, first + k, partial, done);
+      });
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    finished.set_value();
+  });
+  const bool terminal = options.progress && ::isatty(fileno(stderr));
+  // Progress five times a second on a terminal; returns as soon as the
+  // work is done.
+  while (finished_future.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready) {
+    if (terminal) {
+      progress(done.load(), expected_rows,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  worker.join();
+  if (terminal) std::fputc('\n', stderr);
+  if (failure || g_interrupted.load()) {
+    std::error_code ignored;
+    fs::remove_all(partial, ignored);
+    if (failure) std::rethrow_exception(failure);
+    throw std::runtime_error("interrupted: no output was written to " + out.string());
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Join the trajectories in order into the final files, atomically.
+  for (const std::string& file : stage_files(scene.run.stage)) {
+    OutputFile joined((out / file).string());
+    joined.stream() << stage_header(file) << '\n';
+    for (std::uint64_t k = first; k < last; ++k) {
+      append_and_remove(joined.stream(), partial / (std::to_string(k) + "." + file));
+    }
+    joined.commit();
+  }
+  fs::remove_all(partial);
+
+  nlohmann::json summary = run_summary(scene, setup ? &*setup : nullptr, first, last - first, out);
+  summary["performance"] = {{"seconds", seconds},
+                            {"rows_per_second", static_cast<double>(done.load()) / seconds},
+                            {"threads", resolve_thread_count(options.threads)}};
+  write_json(out / "summary.json", summary);
+  write_json(out / "shard.json", {{"shard", shard.index},
+                                  {"shards", shard.count},
+                                  {"first", first},
+                                  {"count", last - first},
+                                  {"scene_toml", scene_to_toml(scene)},
+                                  {"seconds", seconds}});
+  return {summary, seconds};
+}
+
+}  // namespace saltbed::cli

@@ -1,0 +1,79 @@
+#pragma once
+// One Monte Carlo run of a scene into a directory: what `saltbed run` does,
+// shared with `saltbed compare` (one run per bed model) and, for its
+// helpers, `saltbed merge`. Trajectories run in parallel into per-trajectory
+// files that are joined in trajectory order into hops.csv and
+// collisions.csv (or the stage's files), then summary.json and shard.json
+// are written; every file appears whole or not at all, and an error or
+// Ctrl-C leaves no output behind.
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "saltbed/saltation.hpp"
+#include "saltbed/scene.hpp"
+
+namespace saltbed::cli {
+
+// The overrides `saltbed run` and `saltbed compare` take on top of a scene
+// file. Zero (or a negative seed) keeps the scene's value.
+struct SceneOverrides {
+  std::vector<std::string> set;    // KEY=VALUE, in TOML syntax
+  std::uint64_t hops = 0;
+  std::uint64_t trajectories = 0;
+  std::int64_t seed = -1;
+};
+
+// Loads the scene file, applies the overrides and validates the result
+// (InputError naming the file or the key).
+Scene load_scene_with_overrides(const std::string& file, const SceneOverrides& overrides);
+
+// Which of N contiguous blocks of trajectories to run (K from 0).
+struct Shard {
+  std::uint64_t index = 0;
+  std::uint64_t count = 1;
+};
+// "K/N", 0 <= K < N; InputError otherwise.
+Shard parse_shard(const std::string& text);
+
+struct SceneRunOptions {
+  unsigned threads = 0;  // 0: all cores; the output does not depend on it
+  Shard shard;
+  std::string shard_text = "0/1";  // as given, for messages
+  bool progress = true;            // a progress bar on stderr when it is a terminal
+};
+
+struct SceneRunResult {
+  nlohmann::json summary;  // summary.json as written, performance block included
+  double seconds = 0.0;    // the trajectories' wall time (joining the files excluded)
+};
+
+// Runs the scene's trajectories (its stage, its shard) into `out`, creating
+// it, and returns the summary it wrote.
+SceneRunResult run_scene(const Scene& scene, const std::filesystem::path& out,
+                         const SceneRunOptions& options);
+
+// The files a run of each stage writes, in the order merge joins them, and
+// their headers.
+std::vector<std::string> stage_files(RunStage stage);
+std::string stage_header(const std::string& file);
+
+// The part of summary.json that depends only on the scene and the rows in
+// `out`. `setup` is the run's own when it has one (computing l again would
+// repeat Table 1's estimate); merge passes none.
+nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std::uint64_t first,
+                           std::uint64_t count, const std::filesystem::path& out);
+
+// Copies what is left of `in` to `out` (nothing when `in` is at its end).
+void copy_rest(std::ostream& out, std::ifstream& in);
+
+// Writes JSON (indented by 2) atomically.
+void write_json(const std::filesystem::path& file, const nlohmann::json& json);
+
+}  // namespace saltbed::cli
