@@ -73,7 +73,7 @@ void add_figures_command(CLI::App& app) {
   command->add_option("--format", options->format, "png, svg or pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}))
       ->capture_default_str();
-  command->add_option("--only", options->only, "render only this figure (fig1 ... statistics)");
+  command->add_option("--only", options->only, "render only this figure (fig1 ... models)");
   command->add_option("--assets", options->assets, "the assets directory (scenes, fonts, golden)")
       ->capture_default_str();
   command->add_option("--scene", options->scene, "scene file (default: assets/scenes/default.toml)");

@@ -17,6 +17,7 @@ add_library(saltbed_render
   src/figures/fig5_rejections.cpp
   src/figures/fig6_bed.cpp
   src/figures/fig7_contact_frame.cpp
+  src/figures/models_figure.cpp
   src/figures/statistics_figure.cpp
   src/figures/table1_figure.cpp
   src/figures/trajectory_figure.cpp

@@ -29,6 +29,8 @@ constexpr Figure kFigures[] = {
      draw_trajectory},
     {"statistics", "Hop length, apex height and impact angle of an ensemble of the default scene",
      500, 190, draw_statistics},
+    {"models", "The bed models side by side: impact angles, hop length and apex height", 500,
+     350, draw_models},
 };
 
 }  // namespace

@@ -8,8 +8,10 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "saltbed/accuracy_study.hpp"
+#include "saltbed/bed_model.hpp"
 #include "saltbed/render/cairo_canvas.hpp"
 #include "saltbed/render/canvas.hpp"
 #include "saltbed/scene.hpp"
@@ -23,7 +25,7 @@ struct FigureContext {
 };
 
 struct Figure {
-  std::string_view name;     // "fig1", ..., "table1", "trajectory", "statistics"
+  std::string_view name;     // "fig1", ..., "table1", "trajectory", "statistics", "models"
   std::string_view caption;  // one sentence, for the index and the docs
   double width;              // pt
   double height;             // pt
@@ -57,6 +59,34 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context);
 void draw_table1(Canvas& canvas, const FigureContext& context);
 void draw_trajectory(Canvas& canvas, const FigureContext& context);
 void draw_statistics(Canvas& canvas, const FigureContext& context);
+void draw_models(Canvas& canvas, const FigureContext& context);
+
+// One bed model's results in the comparison figure (`saltbed compare`, and
+// the figure "models"). Hop statistics are over the saltation hops that
+// ended in an impact (hop 0 left out), as summary.json counts them; the
+// impact angles over every impact with a contact geometry.
+struct ModelResult {
+  BedModel model = BedModel::Kharlamov;
+  std::uint64_t hops = 0;
+  double length_mean = 0.0, length_se = 0.0;  // D
+  double apex_mean = 0.0, apex_se = 0.0;      // D
+  double alpha_mean = 0.0;                    // deg, over the impacts with a geometry
+  // Impact-angle histogram (deg): edges (one more than counts) and counts;
+  // counts empty for a model without contact geometry (Lee & Hsu).
+  std::vector<double> alpha_edges;
+  std::vector<std::uint64_t> alpha_counts;
+};
+// Runs `trajectories` trajectories of `hops` hops of the scene under every
+// bed model (all_bed_models(), the scene otherwise unchanged) and collects
+// their results, with summary.json's 5-degree impact-angle bins. The
+// result does not depend on `threads` (0: all cores).
+std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t trajectories,
+                                             std::uint64_t hops, unsigned threads = 0);
+// The comparison figure: the impact-angle distributions of the models with
+// a contact geometry, and hop length and apex height, mean +- 2 standard
+// errors, of every model.
+void draw_model_comparison(Canvas& canvas, std::span<const ModelResult> results,
+                           std::string_view title);
 
 // The work-precision figure of an accuracy study (`saltbed accuracy`),
 // drawn from the study's results (not a function of a seed: its time axis
