@@ -25,7 +25,7 @@ target_link_libraries(saltbed PRIVATE saltbed::core saltbed::run_rows saltbed::c
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The figures command exists when the render module is built.
 if(SALTBED_BUILD_RENDER)
-  target_sources(saltbed PRIVATE accuracy_command.cpp figures_command.cpp)
+  target_sources(saltbed PRIVATE accuracy_command.cpp compare_command.cpp figures_command.cpp)
   target_link_libraries(saltbed PRIVATE saltbed::render)
   target_compile_definitions(saltbed PRIVATE SALTBED_HAVE_RENDER
                              SALTBED_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets")

@@ -10,6 +10,7 @@ namespace saltbed::cli {
 void add_accuracy_command(CLI::App& app);
 void add_bed_command(CLI::App& app);
 void add_collide_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 void add_figures_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_run_command(CLI::App& app);

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   saltbed::cli::add_collide_command(app);
 #ifdef SALTBED_HAVE_RENDER
   saltbed::cli::add_accuracy_command(app);
+  saltbed::cli::add_compare_command(app);
   saltbed::cli::add_figures_command(app);
 #endif
   saltbed::cli::add_merge_command(app);

@@ -58,6 +58,13 @@ if(SALTBED_BUILD_CLI)
            -DSALTBED_HAVE_RENDER=${SALTBED_BUILD_RENDER}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 endif()
+# saltbed compare: every bed model on the default scene (its figure needs render).
+if(SALTBED_BUILD_CLI AND SALTBED_BUILD_RENDER)
+  add_test(NAME cli_compare COMMAND ${CMAKE_COMMAND}
+           -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_compare_work
+           -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.cmake)
+endif()
 
 # The explorer's GL layer: headless OSMesa frames checked pixel by pixel, and
 # a windowed smoke test that runs only with a display (xvfb-run -a ctest).
