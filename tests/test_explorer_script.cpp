@@ -12,6 +12,7 @@
 #include "explorer/export.hpp"
 #include "explorer/scene_entries.hpp"
 #include "explorer/script.hpp"
+#include "saltbed/bed_model.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
 #include "saltbed/scene_file.hpp"
@@ -130,6 +131,7 @@ TEST(ExplorerScript, SceneEntriesCoverEveryKeyAndSetBackTheSameScene) {
   Scene copy = scene;
   for (const SceneEntry& e : entries) {
     if (e.key == "flow.transport_stage") continue;  // setting it drops shear_velocity's twin
+    if (!e.given) continue;                          // nothing to set back
     EXPECT_NO_THROW(set_scene_value(copy, e.key, e.value)) << e.key << " = " << e.value;
   }
   EXPECT_EQ(scene_to_toml(copy), scene_to_toml(scene));
@@ -142,6 +144,150 @@ TEST(ExplorerScript, SceneEntriesCoverEveryKeyAndSetBackTheSameScene) {
     }
   }
   EXPECT_TRUE(restitution);
+}
+
+const SceneEntry* find_entry(const std::vector<SceneEntry>& entries, std::string_view key) {
+  for (const SceneEntry& e : entries) {
+    if (e.key == key) return &e;
+  }
+  return nullptr;
+}
+
+TEST(ExplorerScript, SceneEntriesHoldTheBedModelAndItsParameters) {
+  Scene scene = default_scene();
+  std::vector<SceneEntry> entries = scene_entries(scene);
+  const SceneEntry* model = find_entry(entries, "bed.model");
+  ASSERT_NE(model, nullptr);
+  EXPECT_EQ(model->value, "\"kharlamov\"");
+  // Every model parameter is an entry; the impact level, not given, says
+  // what stands in for it.
+  for (std::string_view key : bed_model_parameter_keys()) {
+    EXPECT_NE(find_entry(entries, key), nullptr) << key;
+    EXPECT_TRUE(is_bed_model_parameter(key)) << key;
+  }
+  const SceneEntry* level = find_entry(entries, "bed.impact_level");
+  ASSERT_NE(level, nullptr);
+  EXPECT_FALSE(level->given);
+  EXPECT_EQ(level->value, "");
+  EXPECT_EQ(level->comment, "not given: bed.mean_diameter / 2");
+  set_scene_value(scene, "bed.impact_level", "2e-4");
+  entries = scene_entries(scene);
+  level = find_entry(entries, "bed.impact_level");
+  ASSERT_NE(level, nullptr);
+  EXPECT_TRUE(level->given);
+  EXPECT_EQ(level->value, "2e-4");
+  EXPECT_FALSE(is_bed_model_parameter("bed.model"));
+  EXPECT_FALSE(is_bed_model_parameter("collision.restitution"));
+}
+
+TEST(ExplorerScript, ModelParametersApplyOnlyToTheirModels) {
+  const auto applies = [](std::string_view key) {
+    std::string models;
+    for (int k = 0; k < kBedModelCount; ++k) {
+      const BedModel m = all_bed_models()[k];
+      if (!applies_to_model(key, m)) continue;
+      if (!models.empty()) models += ' ';
+      models += bed_model_name(m);
+    }
+    return models;
+  };
+  EXPECT_EQ(applies("bed.impact_level"), "nino_garcia loukertchenko lee_hsu");
+  EXPECT_EQ(applies("bed.neighbour_spacing_ratio"), "nino_garcia");
+  EXPECT_EQ(applies("bed.placement_segment_ratio"), "loukertchenko");
+  EXPECT_EQ(applies("collision.takeoff_speed_ratio"), "lee_hsu");
+  EXPECT_EQ(applies("collision.takeoff_angle"), "lee_hsu");
+  EXPECT_EQ(applies("collision.restitution"),
+            "kharlamov sekine_kikkawa nino_garcia loukertchenko lee_hsu");
+  EXPECT_EQ(applies("bed.model"), "kharlamov sekine_kikkawa nino_garcia loukertchenko lee_hsu");
+}
+
+TEST(ExplorerScript, SetBedModelSwitchesTheModelAndRestarts) {
+  ExplorerState state;
+  state.session = std::make_unique<Session>(default_scene());
+  RecordingHost host;
+  run("hop 3\nset bed.model \"nino_garcia\"\n", state, host);
+  EXPECT_TRUE(state.warnings.empty()) << state.warnings.front();
+  EXPECT_EQ(state.session->scene().bed_model.model, BedModel::NinoGarcia);
+  EXPECT_NE(state.status.find("bed.model = \"nino_garcia\""), std::string::npos) << state.status;
+  EXPECT_NE(state.status.find("restarted"), std::string::npos) << state.status;
+  EXPECT_EQ(state.session->cursor().hop().hop, 3u);
+  // The model's parameters are set the same way.
+  run("set bed.neighbour_spacing_ratio 1.5\nset bed.impact_level 2e-4\nnext-collision 1\n", state,
+      host);
+  EXPECT_TRUE(state.warnings.empty()) << state.warnings.front();
+  EXPECT_EQ(state.session->scene().bed_model.neighbour_spacing_ratio, 1.5);
+  EXPECT_EQ(state.session->scene().bed_model.impact_level, 2e-4);
+  ASSERT_TRUE(state.session->selected_impact().has_value());
+  const CollisionRecord& c =
+      state.session->history().impacts[*state.session->selected_impact()].record.collision;
+  // The grain's lowest point is at the impact level at the impact.
+  EXPECT_NEAR(c.before.position.y() - 0.5 * default_scene().particle.diameter, 2e-4, 1e-12);
+}
+
+TEST(ExplorerScript, AnUnknownBedModelIsRefusedNamingTheAcceptedOnes) {
+  ExplorerState state;
+  state.session = std::make_unique<Session>(default_scene());
+  RecordingHost host;
+  run("hop 2\nset bed.model \"bogus\"\n", state, host);
+  ASSERT_EQ(state.warnings.size(), 1u);
+  const std::string& warning = state.warnings[0];
+  EXPECT_NE(warning.find("test.txt:2"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("bed.model"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("\"bogus\""), std::string::npos) << warning;
+  for (int k = 0; k < kBedModelCount; ++k) {
+    const std::string name = "\"" + std::string(bed_model_name(all_bed_models()[k])) + "\"";
+    EXPECT_NE(warning.find(name), std::string::npos) << name << " in " << warning;
+  }
+  // Unquoted, the value is not a TOML string: the message says so.
+  run("set bed.model nino_garcia\n", state, host);
+  ASSERT_EQ(state.warnings.size(), 2u);
+  EXPECT_NE(state.warnings[1].find("strings need quotes"), std::string::npos) << state.warnings[1];
+  EXPECT_EQ(state.session->scene().bed_model.model, BedModel::Kharlamov);
+  EXPECT_EQ(state.session->segment_count(), 1u);
+  EXPECT_EQ(state.session->cursor().hop().hop, 2u);
+}
+
+TEST(ExplorerScript, DumpOfAFixedTakeOffHasNoGeometry) {
+  ExplorerState state;
+  state.session = std::make_unique<Session>(default_scene());
+  RecordingHost host;
+  const fs::path file = fs::temp_directory_path() / "saltbed_explorer_dump_lee_hsu.json";
+  run("set bed.model \"lee_hsu\"\nnext-collision 2\ndump " + file.string() + "\n", state, host);
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  EXPECT_NE(json.find("\"bed_model\": \"lee_hsu\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"mode\": \"takeoff\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"has_geometry\": false"), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"alpha\""), std::string::npos) << json;
+  fs::remove(file);
+}
+
+// The Cairo export of each model's view: written, and not the paper's picture.
+TEST(ExplorerExport, EachModelDrawsItsOwnView) {
+  const fs::path dir = fs::temp_directory_path() / "saltbed_explorer_export_models";
+  fs::remove_all(dir);
+  std::vector<std::string> pictures;
+  for (int k = 0; k < kBedModelCount; ++k) {
+    const BedModel model = all_bed_models()[k];
+    ExplorerState state;
+    Scene scene = default_scene();
+    scene.bed_model.model = model;
+    state.session = std::make_unique<Session>(scene);
+    RecordingHost host;
+    run("next-collision 3\ncamera fit\n", state, host);
+    ASSERT_TRUE(state.warnings.empty()) << bed_model_name(model) << ": " << state.warnings.front();
+    const fs::path file = dir / (std::string(bed_model_name(model)) + ".png");
+    export_view(file, 850, 616, *state.session, state.camera, state.layers, host.font_file());
+    std::ifstream in(file, std::ios::binary);
+    pictures.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    EXPECT_GT(pictures.back().size(), 10000u) << bed_model_name(model);
+    for (std::size_t j = 0; j + 1 < pictures.size(); ++j) {
+      EXPECT_NE(pictures[j], pictures.back()) << bed_model_name(model);
+    }
+  }
+  fs::remove_all(dir);
 }
 
 TEST(ExplorerExport, ViewAndHistoryAreWrittenAndReproducible) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "saltbed/bed_model.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/scene_file.hpp"
 #include "saltbed/trajectory_stepper.hpp"
@@ -71,7 +72,8 @@ TEST(ExplorerSession, HistoryHoldsTheEnginesHops) {
   // Every impact's bed sphere is among the spheres the history kept for the
   // drawing.
   for (const ImpactTrack& impact : session.history().impacts) {
-    const SectionTrack& section = session.history().sections[impact.section];
+    ASSERT_TRUE(impact.section.has_value()) << "impact at position " << impact.position;
+    const SectionTrack& section = session.history().sections[*impact.section];
     bool found = false;
     for (const Sphere& s : section.spheres) found |= s.x == impact.record.collision.bed.x;
     EXPECT_TRUE(found) << "impact at position " << impact.position;
@@ -166,12 +168,128 @@ TEST(ExplorerSession, ABedEditRestartsTheTrajectoryAtTheSameHop) {
   EXPECT_EQ(session.cursor().state().position.x(), engine.hops[7].x_end);
 }
 
+Scene scene_with_model(BedModel model) {
+  Scene scene = default_scene();
+  scene.bed_model.model = model;
+  return scene;
+}
+
+std::string quoted(BedModel model) { return "\"" + std::string(bed_model_name(model)) + "\""; }
+
+// Switching bed.model restarts the trajectory at the same hop, and every
+// collision the explorer then computes is the engine's for that model:
+// the same alpha and bed sphere (real, or implied by a level model) bits.
+TEST(ExplorerSession, AModelSwitchRestartsWithThatModelsCollisions) {
+  for (int m = 1; m < kBedModelCount; ++m) {
+    const BedModel model = all_bed_models()[m];
+    SCOPED_TRACE(std::string(bed_model_name(model)));
+    Session session(default_scene());
+    ASSERT_TRUE(session.go_to_hop(4)) << session.message();
+    session.set("bed.model", quoted(model));
+    EXPECT_EQ(session.scene().bed_model.model, model);
+    EXPECT_EQ(session.segment_count(), 1u);
+    EXPECT_NE(session.message().find("restarted"), std::string::npos) << session.message();
+    EXPECT_EQ(session.cursor().hop().hop, 4u) << session.message();
+    EXPECT_EQ(session.cursor().hop().steps, 0u);
+
+    const Scene scene = scene_with_model(model);
+    const EngineRun engine = engine_run(scene, 30);
+    ASSERT_GE(engine.impacts.size(), 5u);
+    // The cursor sits where the engine's fourth impact left the grain.
+    EXPECT_EQ(session.cursor().state().velocity,
+              engine.impacts[3].collision.impact.velocity_after);
+    session.go_to_hop(engine.hops.size());  // may end at rest: the message says so
+    ASSERT_EQ(session.history().impacts.size(), engine.impacts.size());
+    for (std::size_t k = 0; k < engine.impacts.size(); ++k) {
+      const CollisionRecord& shown = session.history().impacts[k].record.collision;
+      const CollisionRecord& e = engine.impacts[k].collision;
+      EXPECT_EQ(session.history().impacts[k].record.hop, engine.impacts[k].hop) << k;
+      EXPECT_EQ(shown.has_geometry, e.has_geometry) << k;
+      EXPECT_EQ(shown.has_geometry, has_contact_geometry(model)) << k;
+      EXPECT_EQ(shown.impact.alpha, e.impact.alpha) << k;  // same bits
+      EXPECT_EQ(shown.bed.x, e.bed.x) << k;
+      EXPECT_EQ(shown.bed.y, e.bed.y) << k;
+      EXPECT_EQ(shown.bed.r, e.bed.r) << k;
+      EXPECT_EQ(shown.impact.velocity_after, e.impact.velocity_after) << k;
+      // Level models build no section; the lattice's spheres are drawn
+      // from the sections like the paper's.
+      const std::optional<std::size_t> section = session.history().impacts[k].section;
+      EXPECT_EQ(section.has_value(), has_bed_spheres(model)) << k;
+      if (section) {
+        bool found = false;
+        for (const Sphere& s : session.history().sections[*section].spheres) {
+          found |= s.x == e.bed.x && s.y == e.bed.y;
+        }
+        EXPECT_TRUE(found) << k;
+      }
+      if (model == BedModel::LeeHsu) {
+        const Eigen::Vector2d takeoff =
+            lee_hsu_takeoff(scene.bed_model, FlightModel(scene).shear_velocity());
+        EXPECT_EQ(shown.impact.velocity_after, takeoff) << k;
+      }
+    }
+    if (!has_bed_spheres(model)) {
+      EXPECT_TRUE(session.history().sections.empty());
+    }
+    for (std::size_t k = 0; k < engine.hops.size(); ++k) {
+      EXPECT_EQ(session.history().hops[k].record.x_end, engine.hops[k].x_end) << k;
+    }
+    // Back to the paper's bed: the default trajectory again.
+    ASSERT_TRUE(session.go_to_hop(4));
+    session.set("bed.model", "\"kharlamov\"");
+    EXPECT_EQ(session.cursor().hop().hop, 4u);
+    const EngineRun paper = engine_run(default_scene(), 5);
+    EXPECT_EQ(session.cursor().state().position.x(), paper.hops[3].x_end);
+  }
+}
+
+TEST(ExplorerSession, LevelModelsStepBackToTheIdenticalState) {
+  expect_round_trip(scene_with_model(BedModel::NinoGarcia), 23, 1300);
+  expect_round_trip(scene_with_model(BedModel::LeeHsu), 11, 1100);
+}
+
+TEST(ExplorerSession, ATakeOffEditOfLeeHsuActsFromTheCurrentHop) {
+  const Scene scene = scene_with_model(BedModel::LeeHsu);
+  Session session(scene);
+  ASSERT_TRUE(session.go_to_hop(3)) << session.message();
+  const double x_start = session.cursor().state().position.x();
+  session.set("collision.takeoff_speed_ratio", "3");
+  EXPECT_EQ(session.segment_count(), 2u);  // not a restart: the hops before stay
+  EXPECT_EQ(session.cursor().state().position.x(), x_start);
+  ASSERT_TRUE(session.next_collision()) << session.message();
+  const CollisionRecord& c =
+      session.history().impacts[*session.selected_impact()].record.collision;
+  const double u_star = FlightModel(scene).shear_velocity();
+  EXPECT_NEAR(c.impact.velocity_after.norm(), 3.0 * u_star, 1e-12 * u_star);
+  // The take-off before the edit kept its 2 u*.
+  const CollisionRecord& before = session.history().impacts[1].record.collision;
+  EXPECT_NEAR(before.impact.velocity_after.norm(), 2.0 * u_star, 1e-12 * u_star);
+}
+
+TEST(ExplorerSession, TheReferenceOfALevelModelComparesNoBedSphere) {
+  Session nino(scene_with_model(BedModel::NinoGarcia));
+  ASSERT_TRUE(nino.go_to_hop(3));
+  const ReferenceComparison& implied = nino.reference_comparison();
+  ASSERT_TRUE(implied.compared) << implied.message;
+  EXPECT_FALSE(implied.has_bed_spheres);
+  EXPECT_TRUE(implied.has_geometry);
+  EXPECT_LT(implied.length_error, 1e-3 * default_scene().particle.diameter);
+  Session lee(scene_with_model(BedModel::LeeHsu));
+  ASSERT_TRUE(lee.go_to_hop(3));
+  const ReferenceComparison& takeoff = lee.reference_comparison();
+  ASSERT_TRUE(takeoff.compared) << takeoff.message;
+  EXPECT_FALSE(takeoff.has_geometry);
+  EXPECT_EQ(takeoff.alpha_error, 0.0);
+}
+
 TEST(ExplorerSession, ARefusedEditChangesNothing) {
   Session session(default_scene());
   ASSERT_TRUE(session.go_to_hop(3));
   const TrajectoryStepper before = session.cursor();
   EXPECT_THROW(session.set("collision.restitution", "1.5"), InputError);
   EXPECT_THROW(session.set("no.such_key", "1"), InputError);
+  EXPECT_THROW(session.set("bed.model", "\"bogus\""), InputError);
+  EXPECT_THROW(session.set("collision.takeoff_angle", "2"), InputError);
   EXPECT_THROW(session.toggle_effect("gravity"), InputError);
   EXPECT_TRUE(session.cursor().same_state(before));
   EXPECT_EQ(session.segment_count(), 1u);

@@ -83,7 +83,7 @@ TEST_P(ViewerGolden, MatchesItsBaseline) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scripts, ViewerGolden,
-                         ::testing::Values("collision", "numerics", "history"));
+                         ::testing::Values("collision", "numerics", "history", "models"));
 
 TEST(ViewerGoldenSensitivity, AMissingArrowLayerFails) {
   const fs::path actual = screenshot("collision", "layer velocity off", "no-arrows");
@@ -105,6 +105,58 @@ TEST(ViewerHeadless, TheSameScriptGivesTheSamePixels) {
   const fs::path second = screenshot("numerics", "# second", "second");
   const render::ImageComparison c = render::compare_png(second.string(), first.string(), {0, 0.0});
   EXPECT_TRUE(c.matches({0, 0.0})) << c.describe();
+}
+
+// A session of `script` (its own text) headless: the screenshot, and the
+// dump written at its end.
+struct ScriptedRun {
+  fs::path screenshot;
+  std::string dump;
+};
+ScriptedRun run_script(const std::string& name, const std::string& commands) {
+  fs::create_directories(kWork);
+  const fs::path script = kWork / (name + ".txt");
+  const fs::path dump = kWork / (name + ".json");
+  std::ofstream(script) << commands << "dump " << dump.string() << "\n";
+  ViewOptions options;
+  options.scene = SALTBED_ASSETS_DIR "/scenes/default.toml";
+  options.assets = SALTBED_ASSETS_DIR;
+  options.headless = true;
+  options.frozen_clock = true;
+  options.script = script;
+  options.screenshot = kWork / (name + ".png");
+  run_viewer(options);
+  std::ifstream in(dump);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {options.screenshot, text.str()};
+}
+
+// Each level model's picture: the session runs without a warning, and the
+// view (impact level, implied particle or fixed take-off, no bed spheres)
+// is not the paper's at the same collision and camera.
+TEST(ViewerHeadless, LevelModelsDrawTheirOwnPicture) {
+  const std::string view = "next-collision 3\ncentre 40 3\nzoom 25\npanel collision\n";
+  const ScriptedRun paper = run_script("model-kharlamov", view);
+  for (const char* model : {"nino_garcia", "lee_hsu"}) {
+    SCOPED_TRACE(model);
+    const ScriptedRun run =
+        run_script(std::string("model-") + model,
+                   "set bed.model \"" + std::string(model) + "\"\n" + view);
+    EXPECT_NE(run.dump.find("\"bed_model\": \"" + std::string(model) + "\""), std::string::npos)
+        << run.dump;
+    EXPECT_NE(run.dump.find("\"warnings\": []"), std::string::npos) << run.dump;
+    EXPECT_NE(run.dump.find("\"number\": 3"), std::string::npos) << run.dump;
+    const bool geometry = std::string(model) != "lee_hsu";
+    EXPECT_NE(run.dump.find(std::string("\"has_geometry\": ") + (geometry ? "true" : "false")),
+              std::string::npos)
+        << run.dump;
+    const render::ImageComparison c =
+        render::compare_png(run.screenshot.string(), paper.screenshot.string(),
+                            {kChannelTolerance, kMaxDifferingShare});
+    ASSERT_TRUE(c.loaded && c.same_size) << c.describe();
+    EXPECT_FALSE(c.matches({kChannelTolerance, kMaxDifferingShare})) << c.describe();
+  }
 }
 
 TEST(ViewerHeadless, PlaybackRunsAtItsSpeed) {

@@ -292,34 +292,65 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
     const explorer::ImpactTrack& track = s.history().impacts[*selected];
     const CollisionRecord& c = track.record.collision;
     const ImpactResult& i = c.impact;
-    const explorer::SectionTrack& section = s.history().sections[track.section];
+    // The hop's segment: the impact's position is the next hop's take-off.
+    const explorer::Segment& segment = s.segment_at(track.position - 1);
+    const BedModel model = segment.scene.bed_model.model;
     ImGui::Text("Collision %zu, ending hop %llu", *selected + 1,
                 static_cast<unsigned long long>(track.record.hop));
+    if (!c.has_geometry) {
+      // Lee & Hsu: no collision angle, normal, mode or impulse to show.
+      ImGui::TextWrapped("fixed take-off (Lee & Hsu 1994): no contact geometry");
+    }
     if (ImGui::BeginTable("collision", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
       ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 150.0f);
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
-      row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
-      text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eqs. 9)" : "slip (eqs. 10)");
-      row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
-      row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
-      row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
+      if (c.has_geometry) {
+        row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
+        text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eqs. 9)" : "slip (eqs. 10)");
+        row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
+        row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
+        row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
+      } else {
+        const BedModelParameters& m = segment.scene.bed_model;
+        row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, m.takeoff_angle * kRadToDeg);
+        row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
+      }
       row("v before", "(%.4f, %.4f) m/s", c.before.velocity.x(), c.before.velocity.y());
       row("|v| before", "%.3f u*", c.before.velocity.norm() / u);
-      row("v_n, v_tau before", "%.4f, %.4f m/s", i.v_n_before, i.v_tau_before);
-      row("v_tauC before", "%.4f m/s", i.v_tau_contact_before);
+      if (c.has_geometry) {
+        row("v_n, v_tau before", "%.4f, %.4f m/s", i.v_n_before, i.v_tau_before);
+        row("v_tauC before", "%.4f m/s", i.v_tau_contact_before);
+      }
       row("v after", "(%.4f, %.4f) m/s", i.velocity_after.x(), i.velocity_after.y());
       row("|v| after", "%.3f u*", i.velocity_after.norm() / u);
-      row("v_n, v_tau after", "%.4f, %.4f m/s", i.v_n_after, i.v_tau_after);
+      if (c.has_geometry) row("v_n, v_tau after", "%.4f, %.4f m/s", i.v_n_after, i.v_tau_after);
       row("omega before, after", "%.1f, %.1f rad/s", c.before.omega, i.omega_after);
-      row("I_n, I_tau", "%.3g, %.3g N s", i.normal_impulse, i.tangential_impulse);
+      if (c.has_geometry) {
+        row("I_n, I_tau", "%.3g, %.3g N s", i.normal_impulse, i.tangential_impulse);
+      }
       row("energy after/before", "%.4f", i.energy_before > 0 ? i.energy_after / i.energy_before : 0.0);
-      row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D, c.bed.y / D);
-      row("section", "%llu, built at x = %.2f D", static_cast<unsigned long long>(section.number),
-          section.anchor_x / D);
-      row("start segment l", "%.3f D (eq. 5)",
-          (section.start_segment.hi - section.start_segment.lo) / D);
-      row("penetration", "%.3g D", track.record.penetration / D);
+      if (c.has_geometry && !has_bed_spheres(model)) {
+        // Nino & Garcia, Loukertchenko et al.: the particle the draw implies.
+        row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D,
+            c.bed.y / D);
+        row("model", "%s", std::string(bed_model_citation(model)).c_str());
+      } else if (c.has_geometry) {
+        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D, c.bed.y / D);
+      }
+      if (track.section) {
+        const explorer::SectionTrack& section = s.history().sections[*track.section];
+        row("section", "%llu, built at x = %.2f D",
+            static_cast<unsigned long long>(section.number), section.anchor_x / D);
+        if (model == BedModel::Kharlamov) {
+          row("start segment l", "%.3f D (eq. 5)",
+              (section.start_segment.hi - section.start_segment.lo) / D);
+        } else {
+          text_row("start segment l", "none: one lattice for the trajectory");
+        }
+      }
+      // Only a section built under the grain can overlap it.
+      if (track.section) row("penetration", "%.3g D", track.record.penetration / D);
       ImGui::EndTable();
     }
   }
@@ -356,9 +387,15 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
         ImGui::TableSetColumnIndex(2);
         ImGui::Text("%.2f", c.before.position.x() / D);
         ImGui::TableSetColumnIndex(3);
-        ImGui::Text("%.1f", c.impact.alpha * kRadToDeg);
+        if (c.has_geometry) {
+          ImGui::Text("%.1f", c.impact.alpha * kRadToDeg);
+        } else {
+          ImGui::TextDisabled("-");
+        }
         ImGui::TableSetColumnIndex(4);
-        ImGui::TextUnformatted(c.impact.mode == ImpactMode::Stick ? "stick" : "slip");
+        ImGui::TextUnformatted(!c.has_geometry                       ? "takeoff"
+                               : c.impact.mode == ImpactMode::Stick ? "stick"
+                                                                    : "slip");
         ImGui::TableSetColumnIndex(5);
         ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
       }
@@ -378,12 +415,88 @@ void ExplorerUi::edit(ExplorerState& state, const std::string& key, const std::s
   }
 }
 
+void ExplorerUi::scene_entry_row(ExplorerState& state, const explorer::SceneEntry& entry) {
+  ImGui::TableNextRow();
+  ImGui::TableSetColumnIndex(0);
+  ImGui::TextUnformatted(entry.key.c_str());
+  if (ImGui::IsItemHovered() && !entry.comment.empty()) {
+    ImGui::SetTooltip("%s", entry.comment.c_str());
+  }
+  ImGui::TableSetColumnIndex(1);
+  // The field shows the scene's value except while it is typed in.
+  std::string& text = edits_.try_emplace(entry.key, entry.value).first->second;
+  ImGui::SetNextItemWidth(-1);
+  const std::string id = "##" + entry.key;
+  // A key left out shows what stands in for it until a value is typed.
+  std::string hint = entry.comment;
+  if (hint.starts_with("not given: ")) {
+    // "(bed.mean_diameter / 2)": what stands in, greyed, fits the field.
+    hint.replace(0, 11, 1, '(');
+    hint.push_back(')');
+  }
+  const bool entered =
+      entry.given ? ImGui::InputText(id.c_str(), &text, ImGuiInputTextFlags_EnterReturnsTrue)
+                  : ImGui::InputTextWithHint(id.c_str(), hint.c_str(), &text,
+                                             ImGuiInputTextFlags_EnterReturnsTrue);
+  if (entered) edit(state, entry.key, text);
+  if (!ImGui::IsItemActive()) text = entry.value;
+}
+
 void ExplorerUi::scene_panel(ExplorerState& state) {
   Session& s = *state.session;
   const Scene& scene = s.segment_at(s.position()).scene;
   ImGui::TextWrapped("Edits re-simulate from the take-off of hop %llu and keep the hops before "
                      "it; bed, grain size, seed and start edits restart the trajectory.",
                      static_cast<unsigned long long>(s.cursor().hop().hop));
+  const std::vector<explorer::SceneEntry> entries = explorer::scene_entries(scene);
+
+  // The bed and collision model (bed_model.hpp): switching it restarts the
+  // trajectory; its parameters show only where the model reads them.
+  const BedModel model = scene.bed_model.model;
+  int current = 0;
+  std::vector<std::string> labels;
+  for (int k = 0; k < kBedModelCount; ++k) {
+    const BedModel m = all_bed_models()[k];
+    if (m == model) current = k;
+    labels.push_back(std::string(bed_model_name(m)) + ": " + std::string(bed_model_citation(m)));
+  }
+  ImGui::SetNextItemWidth(-80.0f);
+  if (ImGui::BeginCombo("bed model", labels[static_cast<std::size_t>(current)].c_str())) {
+    for (int k = 0; k < kBedModelCount; ++k) {
+      if (ImGui::Selectable(labels[static_cast<std::size_t>(k)].c_str(), k == current) &&
+          k != current) {
+        // A TOML string (built by appending: GCC 12 warns falsely on "\"" + s).
+        std::string value(1, '"');
+        value.append(bed_model_name(all_bed_models()[k])).push_back('"');
+        edit(state, "bed.model", value);
+      }
+      if (k == current) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::TextDisabled("%s", has_bed_spheres(model)
+                                ? "a bed of spheres, struck where the path meets one"
+                            : has_contact_geometry(model)
+                                ? "no bed: an implied bed particle at the impact level"
+                                : "no bed: a fixed take-off at the impact level");
+  bool any_parameter = false;
+  for (const explorer::SceneEntry& entry : entries) {
+    any_parameter |= explorer::is_bed_model_parameter(entry.key) &&
+                     explorer::applies_to_model(entry.key, model);
+  }
+  if (any_parameter &&
+      ImGui::BeginTable("model", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter)) {
+    ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, 190.0f);
+    ImGui::TableSetupColumn("value");
+    for (std::string_view key : explorer::bed_model_parameter_keys()) {
+      if (!explorer::applies_to_model(key, model)) continue;
+      for (const explorer::SceneEntry& entry : entries) {
+        if (entry.key == key) scene_entry_row(state, entry);
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Separator();
   ImGui::Text("Effects");
   for (std::string_view effect : Session::effect_names()) {
     bool on = Session::effect_value(scene.effects, effect);
@@ -397,24 +510,14 @@ void ExplorerUi::scene_panel(ExplorerState& state) {
                         ImVec2(0, ImGui::GetContentRegionAvail().y - 8.0f))) {
     ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, 190.0f);
     ImGui::TableSetupColumn("value");
-    for (const explorer::SceneEntry& entry : explorer::scene_entries(scene)) {
+    for (const explorer::SceneEntry& entry : entries) {
       if (entry.key.starts_with("effects.") || entry.key.starts_with("run.trajectories") ||
           entry.key == "run.hops") {
         continue;  // effects above; the explorer follows one trajectory
       }
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(entry.key.c_str());
-      if (ImGui::IsItemHovered() && !entry.comment.empty()) ImGui::SetTooltip("%s", entry.comment.c_str());
-      ImGui::TableSetColumnIndex(1);
-      // The field shows the scene's value except while it is typed in.
-      std::string& text = edits_.try_emplace(entry.key, entry.value).first->second;
-      ImGui::SetNextItemWidth(-1);
-      const std::string id = "##" + entry.key;
-      if (ImGui::InputText(id.c_str(), &text, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        edit(state, entry.key, text);
-      }
-      if (!ImGui::IsItemActive()) text = entry.value;
+      // The model and its parameters are above.
+      if (entry.key == "bed.model" || explorer::is_bed_model_parameter(entry.key)) continue;
+      scene_entry_row(state, entry);
     }
     ImGui::EndTable();
   }
@@ -493,9 +596,17 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
   if (ImGui::BeginTable("reference", 2, ImGuiTableFlags_RowBg)) {
     row("hop length", "%.2e D", ref.length_error / D);
     row("apex height", "%.2e D", ref.apex_error / D);
-    row("impact angle", "%.2e deg", ref.alpha_error * kRadToDeg);
+    if (ref.has_geometry) {
+      row("impact angle", "%.2e deg", ref.alpha_error * kRadToDeg);
+    } else {
+      text_row("impact angle", "none (fixed take-off)");
+    }
     row("impact speed", "%.2e u*", ref.speed_error / u);
-    text_row("first contact", ref.same_sphere ? "same bed sphere" : "a DIFFERENT bed sphere");
+    if (ref.has_bed_spheres) {
+      text_row("first contact", ref.same_sphere ? "same bed sphere" : "a DIFFERENT bed sphere");
+    } else {
+      text_row("first contact", "at the impact level");
+    }
     row("reference cost", "%llu evaluations", static_cast<unsigned long long>(ref.reference_evaluations));
     ImGui::EndTable();
   }
@@ -510,14 +621,28 @@ void ExplorerUi::history_panel(ExplorerState& state) {
     lengths.push_back(hop.record.length() / D);
     apexes.push_back(hop.record.apex_y / D);
   }
+  std::size_t takeoffs = 0;
   for (const explorer::ImpactTrack& impact : s.history().impacts) {
     if (impact.position > s.position()) break;
+    // A fixed take-off (Lee & Hsu) has no collision angle.
+    if (!impact.record.collision.has_geometry) {
+      ++takeoffs;
+      continue;
+    }
     angles.push_back(impact.record.collision.impact.alpha * kRadToDeg);
   }
   ImGui::Text("Up to the cursor:");
   plot("hop length", lengths, "D");
   plot("apex height", apexes, "D");
-  plot("impact angle", angles, "deg");
+  if (takeoffs > 0 && angles.empty()) {
+    ImGui::TextDisabled("impact angle: none, %zu fixed take-offs without contact geometry",
+                        takeoffs);
+  } else {
+    plot("impact angle", angles, "deg");
+    if (takeoffs > 0) {
+      ImGui::TextDisabled("(%zu fixed take-offs without an angle left out)", takeoffs);
+    }
+  }
   ImGui::Separator();
   const explorer::History& h = s.history();
   ImGui::Text("Computed: %zu hops, %zu collisions, %zu sections", h.hops.size(), h.impacts.size(),

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "explorer/explorer_state.hpp"
+#include "explorer/scene_entries.hpp"
 #include "saltbed/render/canvas.hpp"
 
 struct ImFont;
@@ -57,6 +58,7 @@ class ExplorerUi {
   void side_panel(explorer::ExplorerState& state);
   void collision_panel(explorer::ExplorerState& state);
   void scene_panel(explorer::ExplorerState& state);
+  void scene_entry_row(explorer::ExplorerState& state, const explorer::SceneEntry& entry);
   void numerics_panel(explorer::ExplorerState& state);
   void history_panel(explorer::ExplorerState& state);
   void help_panel();

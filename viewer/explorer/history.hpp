@@ -44,7 +44,9 @@ struct HopTrack {
 struct ImpactTrack {
   ImpactRecord record;  // without the section snapshot
   std::uint64_t position = 0;  // the position right after the impact
-  std::size_t section = 0;     // index into History::sections
+  // Index into History::sections; none for a level model (bed_model.hpp),
+  // which builds no section: its bed particle is implied, or absent.
+  std::optional<std::size_t> section;
 };
 
 // A section as far as it was built (its spheres only grow: the explorer

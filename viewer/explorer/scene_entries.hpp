@@ -4,20 +4,39 @@
 // as TOML text and the comment (unit and range) the writer gives it.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "saltbed/bed_model.hpp"
 #include "saltbed/scene.hpp"
 
 namespace saltbed::explorer {
 
 struct SceneEntry {
   std::string key;      // "collision.restitution"
-  std::string value;    // "0.65"
+  std::string value;    // "0.65"; empty when not given
   std::string comment;  // "e (dimensionless), in [0, 1]"
+  // False for an optional key the scene leaves out (bed.impact_level,
+  // flow.roughness_height): its comment says what stands in for it.
+  bool given = true;
 };
 
-// Reads scene_to_toml's own layout: [table] headers and one `key = value
-// # comment` per line (its values hold no '#').
+// Reads scene_to_toml's own layout: [table] headers, one `key = value
+// # comment` per line (its values hold no '#'), and `# key: not given,
+// what stands in` for an optional key left out.
 std::vector<SceneEntry> scene_entries(const Scene& scene);
+
+// The parameters of the bed models (bed_model.hpp), in the scene panel's
+// order: bed.impact_level, bed.neighbour_spacing_ratio,
+// bed.placement_segment_ratio, collision.takeoff_speed_ratio,
+// collision.takeoff_angle.
+const std::vector<std::string_view>& bed_model_parameter_keys();
+bool is_bed_model_parameter(std::string_view key);
+
+// Whether a scene key means something for `model`: the impact level for
+// the level models, the neighbour spacing for nino_garcia, the placement
+// segment for loukertchenko, the take-off for lee_hsu; every key that is
+// not a model parameter always.
+bool applies_to_model(std::string_view key, BedModel model);
 
 }  // namespace saltbed::explorer

@@ -308,16 +308,29 @@ std::string state_json(const ExplorerState& state) {
   j["hops_computed"] = s.history().hops.size();
   j["collisions_computed"] = s.history().impacts.size();
   j["segments"] = s.segment_count();
+  j["bed_model"] = bed_model_name(s.segment_at(s.position()).scene.bed_model.model);
   if (const std::optional<std::size_t> k = s.selected_impact()) {
     const ImpactRecord& r = s.history().impacts[*k].record;
     const CollisionRecord& c = r.collision;
-    j["collision"] = {{"number", *k + 1},
-                      {"hop", r.hop},
-                      {"alpha", exact(c.impact.alpha)},
-                      {"bed_x", exact(c.bed.x)},
-                      {"bed_y", exact(c.bed.y)},
-                      {"bed_r", exact(c.bed.r)},
-                      {"mode", impact_mode_name(c.impact.mode)}};
+    if (c.has_geometry) {
+      // A level model's bed sphere is the particle it implies.
+      j["collision"] = {{"number", *k + 1},
+                        {"hop", r.hop},
+                        {"alpha", exact(c.impact.alpha)},
+                        {"bed_x", exact(c.bed.x)},
+                        {"bed_y", exact(c.bed.y)},
+                        {"bed_r", exact(c.bed.r)},
+                        {"mode", impact_mode_name(c.impact.mode)},
+                        {"has_geometry", true}};
+    } else {
+      // Lee & Hsu: no angle, no bed particle; "takeoff" as collisions.csv.
+      j["collision"] = {{"number", *k + 1},
+                        {"hop", r.hop},
+                        {"mode", "takeoff"},
+                        {"has_geometry", false}};
+    }
+    j["collision"]["vx_after"] = exact(c.impact.velocity_after.x());
+    j["collision"]["vy_after"] = exact(c.impact.velocity_after.y());
   }
   j["status"] = state.status;
   j["warnings"] = state.warnings;

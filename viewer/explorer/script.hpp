@@ -13,7 +13,9 @@
 //   play X               X seconds of simulated time
 //   speed X              playback speed (simulated s per real s)
 //   playing on|off       play or pause (frames then advance the grain)
-//   set KEY VALUE        a scene key as in the TOML (set collision.restitution 0.5)
+//   set KEY VALUE        a scene key as in the TOML (set collision.restitution 0.5;
+//                        set bed.model "nino_garcia" switches the bed model and
+//                        restarts the trajectory, as every bed.* key does)
 //   toggle EFFECT        drag, lift, added_mass, magnus, rotation or basset
 //   camera follow|free|fit
 //   zoom X               pixels per grain diameter

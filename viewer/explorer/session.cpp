@@ -65,7 +65,7 @@ class Session::Recorder final : public SaltationObserver {
     ImpactTrack track;
     track.record = impact;
     track.position = position_after;
-    track.section = history_.sections.empty() ? 0 : history_.sections.size() - 1;
+    if (!history_.sections.empty()) track.section = history_.sections.size() - 1;
     hop.impact = history_.impacts.size();
     history_.impacts.push_back(std::move(track));
   }
@@ -330,7 +330,8 @@ void Session::set(std::string_view key, std::string_view value) {
   const std::uint64_t hop = cursor_->hop().hop;
   if (restarts_trajectory(key)) {
     restart(edited, hop);
-    message_ = std::string(key) + " changes what every hop flew over: the trajectory restarted";
+    message_ = std::string(key) + " = " + std::string(value) +
+               " changes what every hop flew over: the trajectory restarted";
     return;
   }
   // Re-simulate from the take-off of the cursor's hop.
@@ -415,8 +416,12 @@ const ReferenceComparison& Session::reference_comparison() {
   reference_->alpha_error = std::abs(actual.collision.impact.alpha - ref.collision.impact.alpha);
   reference_->speed_error = std::abs(actual.collision.before.velocity.norm() -
                                      ref.collision.before.velocity.norm());
+  const BedModel bed_model = segment_at(hop.first_position).scene.bed_model.model;
+  reference_->has_bed_spheres = has_bed_spheres(bed_model);
+  reference_->has_geometry = actual.collision.has_geometry;
   reference_->same_sphere = actual.collision.bed.x == ref.collision.bed.x &&
                             actual.collision.bed.y == ref.collision.bed.y;
+  if (!actual.collision.has_geometry) reference_->alpha_error = 0.0;
   reference_->reference_evaluations = flown.hop.evaluations;
   return *reference_;
 }

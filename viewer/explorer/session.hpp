@@ -72,6 +72,11 @@ struct ReferenceComparison {
   double alpha_error = 0.0;    // rad
   double speed_error = 0.0;    // m/s, impact speed
   bool same_sphere = true;     // the first contact is with the same bed sphere
+  // A level model (bed_model.hpp) has no bed spheres: its bed particle is
+  // implied by the draw at the impact, so same_sphere means nothing; Lee &
+  // Hsu's take-off has no collision angle either (alpha_error is 0).
+  bool has_bed_spheres = true;
+  bool has_geometry = true;
   std::uint64_t reference_evaluations = 0;
 };
 

@@ -73,6 +73,39 @@ struct Frame {
   double pixels_per_d;
 };
 
+BedModel model_of(const Frame& f) { return f.scene.bed_model.model; }
+
+// The level models' bed surface (D): where the grain's lowest point is at
+// an impact.
+double impact_level_d(const Frame& f) {
+  return impact_level(f.scene.bed_model, f.scene.bed) / f.D;
+}
+
+std::string model_name(const Frame& f) { return std::string(bed_model_name(model_of(f))); }
+
+// The level models' labels under the impact level: its own on the first
+// row (draw_impact_level), a collision's on the row below (page y).
+constexpr double kLevelLabelGap = 4.0;
+double below_label_row(const render::Canvas& canvas, const Frame& f) {
+  return canvas.to_page({0.0, impact_level_d(f)}).y + kLevelLabelGap + 18.0;
+}
+
+// The segment a collision's hop flew in (the impact's position is also
+// the take-off of the next hop, which an edit may have given a new one).
+const Segment& segment_of(const Frame& f, const ImpactTrack& track) {
+  return f.session.segment_at(track.position - 1);
+}
+
+// "2 u* at 45°": Lee & Hsu's fixed take-off with the parameters of the
+// hop's scene.
+std::string takeoff_text(const Segment& segment) {
+  const BedModelParameters& m = segment.scene.bed_model;
+  char text[80];
+  std::snprintf(text, sizeof text, "%.3g u* at %.3g\u00b0", m.takeoff_speed_ratio,
+                m.takeoff_angle * 180.0 / std::numbers::pi);
+  return text;
+}
+
 Point in_d(const Frame& f, const Eigen::Vector2d& p) { return {p.x() / f.D, p.y() / f.D}; }
 
 // The section track that owns each x: section k from where a grain could
@@ -127,15 +160,19 @@ void draw_section_marks(render::Canvas& canvas, const Frame& f, const SectionTra
   const Stroke anchor{palette::kSection, 0.9, {4.0, 3.0}};
   const double y = -1.55;  // D: under the lowest centroids of the bed (3 sigma_y = 1 D)
   const double lo = track.start_segment.lo / f.D, hi = track.start_segment.hi / f.D;
-  canvas.line({lo, y}, {hi, y}, bracket);
-  canvas.line({lo, y - 0.15}, {lo, y + 0.15}, bracket);
-  canvas.line({hi, y - 0.15}, {hi, y + 0.15}, bracket);
   TextStyle text;
   text.size = 11.0;
   text.color = palette::kSection;
   text.align = render::Align::Middle;
   text.baseline = render::Baseline::Top;
-  canvas.label({0.5 * (lo + hi), y}, format("l = %.2f D", (hi - lo)), text, 0.0, 4.0);
+  // Sekine & Kikkawa's lattice is fixed along the trajectory: a section
+  // only continues it, with no start segment to place its first sphere on.
+  if (model_of(f) == BedModel::Kharlamov) {
+    canvas.line({lo, y}, {hi, y}, bracket);
+    canvas.line({lo, y - 0.15}, {lo, y + 0.15}, bracket);
+    canvas.line({hi, y - 0.15}, {hi, y + 0.15}, bracket);
+    canvas.label({0.5 * (lo + hi), y}, format("l = %.2f D", (hi - lo)), text, 0.0, 4.0);
+  }
   const double x = track.anchor_x / f.D;
   canvas.line({x, -1.2}, {x, f.world.y1}, anchor);
   text.align = render::Align::Start;
@@ -254,20 +291,57 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
                     const ImpactTrack& track, std::size_t number) {
   const CollisionRecord& c = track.record.collision;
   const ImpactResult& i = c.impact;
+  // A bed sphere struck (sphere beds), the bed particle a level model
+  // implies at the grain's centre minus R n, or none (Lee & Hsu).
+  const bool implied = c.has_geometry && !has_bed_spheres(model_of(f));
   const Point bed{c.bed.x / f.D, c.bed.y / f.D};
   const double r_b = c.bed.r / f.D;
-  const Stroke struck_outline{palette::kContact, 1.6, {}};
-  const Color struck_fill = palette::kContact.with_alpha(0.55);
-  canvas.circle(bed, r_b, &struck_outline, &struck_fill);
+  if (!c.has_geometry) {
+    // No particle, no normal: the grain takes off where its lowest point
+    // reached the impact level.
+  } else if (implied) {
+    // Dashed and faint: a particle the model draws for this impact only,
+    // never part of a bed.
+    const Stroke implied_outline{palette::kContact, 1.5, {6.0, 4.0}};
+    const Color implied_fill = palette::kContact.with_alpha(0.14);
+    canvas.circle(bed, r_b, &implied_outline, &implied_fill);
+    if (layers.labels) {
+      TextStyle text;
+      text.size = 12.0;
+      text.color = palette::kContact;
+      text.align = render::Align::Middle;
+      text.baseline = render::Baseline::Top;
+      // Under the particle, and never on the impact level's label row.
+      const Point bottom = canvas.to_page({bed.x, bed.y - r_b});
+      canvas.page_text({bottom.x, std::max(bottom.y + 4.0, below_label_row(canvas, f))},
+                       "implied bed particle (" + model_name(f) + ")", text);
+    }
+  } else {
+    const Stroke struck_outline{palette::kContact, 1.6, {}};
+    const Color struck_fill = palette::kContact.with_alpha(0.55);
+    canvas.circle(bed, r_b, &struck_outline, &struck_fill);
+  }
   const Point contact = in_d(f, i.contact_point);
-  const Eigen::Vector2d touching_m = i.contact_point + 0.5 * f.D * i.normal;
+  const Eigen::Vector2d touching_m =
+      c.has_geometry ? Eigen::Vector2d(i.contact_point + 0.5 * f.D * i.normal) : c.before.position;
   const Point touching = in_d(f, touching_m);
   const Stroke ghost{palette::kGrain, 1.0, {3.0, 2.0}};
   canvas.circle(touching, 0.5, &ghost, nullptr);
   TextStyle text;
   text.size = 16.0;
   text.baseline = render::Baseline::Middle;
-  if (layers.contact) {
+  if (!c.has_geometry && layers.labels) {
+    // Under the take-off, in the band, a row below the impact level's label.
+    TextStyle takeoff;
+    takeoff.size = 13.0;
+    takeoff.color = palette::kHighlight;
+    takeoff.align = render::Align::Middle;
+    takeoff.baseline = render::Baseline::Top;
+    const Point at = canvas.to_page(touching);
+    canvas.page_text({at.x, below_label_row(canvas, f)},
+                     "fixed take-off " + takeoff_text(segment_of(f, track)), takeoff);
+  }
+  if (layers.contact && c.has_geometry) {
     // n and tau at the contact point (Fig. 7), alpha from the vertical at
     // the bed sphere's centre (eq. 4).
     // Arrows of 1 D, or of kMinArrowPixels when the view is zoomed out.
@@ -316,8 +390,13 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   std::vector<std::string> lines;
   lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
                   std::to_string(track.record.hop) + ")");
-  lines.push_back(format("\u03b1 = %.2f\u00b0", i.alpha * 180.0 / std::numbers::pi) +
-                  (i.mode == ImpactMode::Stick ? ", stick" : ", slip"));
+  if (c.has_geometry) {
+    lines.push_back(format("\u03b1 = %.2f\u00b0", i.alpha * 180.0 / std::numbers::pi) +
+                    (i.mode == ImpactMode::Stick ? ", stick" : ", slip"));
+  } else {
+    lines.push_back("fixed take-off " + takeoff_text(segment_of(f, track)) + ", " +
+                    std::string(bed_model_citation(model_of(f))));
+  }
   char line[160];
   std::snprintf(line, sizeof line, "v\u207b = (%.4f, %.4f) m/s, \u03c9\u207b = %.1f rad/s",
                 c.before.velocity.x(), c.before.velocity.y(), c.before.omega);
@@ -325,8 +404,16 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   std::snprintf(line, sizeof line, "v\u207a = (%.4f, %.4f) m/s, \u03c9\u207a = %.1f rad/s",
                 i.velocity_after.x(), i.velocity_after.y(), i.omega_after);
   lines.push_back(line);
-  std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
-  lines.push_back(line);
+  if (implied) {
+    std::snprintf(line, sizeof line, "implied bed particle r = %.3f D at x = %.2f D (%s)", r_b,
+                  bed.x, model_name(f).c_str());
+    lines.push_back(line);
+  } else if (c.has_geometry) {
+    std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
+    lines.push_back(line);
+  } else {
+    lines.push_back("no contact geometry: no bed particle, no n, no \u03b1");
+  }
   const double size = 13.0, row = 17.0;
   double width = 0.0;
   for (const std::string& l : lines) width = std::max(width, canvas.text_size(l, size).x);
@@ -370,6 +457,14 @@ void draw_scale(render::Canvas& canvas, const Frame& f) {
   canvas.page_text({x, y - 5.0}, label, text);
 
   const BedParameters& bed = f.scene.bed;
+  if (model_of(f) == BedModel::SekineKikkawa) {
+    text.align = render::Align::End;
+    canvas.page_text({page.x1 - 14.0, y}, format("equal bed spheres, d_b = %.3g D",
+                                                 bed.mean_diameter / f.D),
+                     text);
+  }
+  // Radii vary only in the paper's bed; the level models draw none.
+  if (model_of(f) != BedModel::Kharlamov) return;
   constexpr int kBoxes = 24;
   const double w = 6.0, h = 10.0;
   const double x1 = page.x1 - 14.0, x0 = x1 - kBoxes * w;
@@ -391,6 +486,43 @@ void draw_scale(render::Canvas& canvas, const Frame& f) {
   canvas.page_text({x1, y + 2.0}, format("%.2f", 1.0 + spread), text);
 }
 
+// The level models' bed: no spheres, only the surface the grain's lowest
+// point reaches at an impact, as a line over a faint band.
+void draw_impact_level(render::Canvas& canvas, const Frame& f, const ViewLayers& layers) {
+  const double level = impact_level_d(f);
+  if (layers.bed && level > f.world.y0) {
+    const Color band = palette::kBedFill.with_alpha(0.45);
+    canvas.polygon({{f.world.x0, f.world.y0}, {f.world.x1, f.world.y0}, {f.world.x1, level},
+                    {f.world.x0, level}},
+                   nullptr, &band);
+  }
+  canvas.line({f.world.x0, level}, {f.world.x1, level}, {palette::kBed, 1.2, {}});
+  if (!layers.labels) return;
+  TextStyle text;
+  text.size = 12.0;
+  text.color = palette::kInk.with_alpha(0.75);
+  // Under the line, in the band, where no path goes.
+  text.baseline = render::Baseline::Top;
+  canvas.label({f.world.x0, level},
+               format("impact level y = %.3g D (", level) + model_name(f) + ")", text, 10.0,
+               kLevelLabelGap);
+}
+
+// The model's name and reference at the top right, for any model but the
+// paper's.
+void draw_model_caption(render::Canvas& canvas, const Frame& f) {
+  const Rect page = canvas.transform().page();
+  TextStyle text;
+  text.size = 13.0;
+  text.color = palette::kInk;
+  text.align = render::Align::End;
+  text.baseline = render::Baseline::Top;
+  canvas.page_text({page.x1 - 10.0, page.y0 + 8.0},
+                   "bed model: " + model_name(f) + ", " +
+                       std::string(bed_model_citation(model_of(f))),
+                   text);
+}
+
 }  // namespace
 
 void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session& session,
@@ -400,8 +532,13 @@ void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session&
                 segment.model.shear_velocity(), camera.world(page), camera.pixels_per_diameter};
   canvas.set_transform(camera.transform(page));
   canvas.push_clip(page);
-  const Stroke mean_level{palette::kSection.with_alpha(0.6), 0.8, {5.0, 4.0}};
-  canvas.line({f.world.x0, 0.0}, {f.world.x1, 0.0}, mean_level);
+  const bool spheres = has_bed_spheres(model_of(f));
+  if (spheres) {
+    const Stroke mean_level{palette::kSection.with_alpha(0.6), 0.8, {5.0, 4.0}};
+    canvas.line({f.world.x0, 0.0}, {f.world.x1, 0.0}, mean_level);
+  } else {
+    draw_impact_level(canvas, f, layers);
+  }
 
   // The section the cursor's grain is over, if any, as an index of the
   // history's sections.
@@ -417,7 +554,7 @@ void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session&
       }
     }
   }
-  if (layers.bed) draw_bed(canvas, f, layers, current_section);
+  if (layers.bed && spheres) draw_bed(canvas, f, layers, current_section);
   if (layers.section && current_section) {
     draw_section_marks(canvas, f, history.sections[*current_section]);
   }
@@ -430,7 +567,10 @@ void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session&
   const bool at_collision =
       selected && history.impacts[*selected].position == session.position();
   draw_grain(canvas, f, layers, grain, at_collision);
-  if (layers.labels) draw_scale(canvas, f);
+  if (layers.labels) {
+    draw_scale(canvas, f);
+    if (model_of(f) != BedModel::Kharlamov) draw_model_caption(canvas, f);
+  }
   canvas.pop_clip();
 }
 

@@ -3,7 +3,10 @@
 // trajectory (solid up to the cursor, faint where it is computed ahead),
 // the grain with its velocity and spin, the current section with its start
 // segment l, and the selected collision's contact geometry (contact point,
-// n and tau, alpha, velocities before and after, stick or slip).
+// n and tau, alpha, velocities before and after, stick or slip). For the
+// level models of bed_model.hpp: the impact level instead of bed spheres,
+// and at the collision the bed particle the model implies (dashed) or, for
+// Lee & Hsu, only the fixed take-off.
 //
 // Drawn through render::Canvas only, so the same function paints the
 // ImGui window (viewer/gl/imgui_canvas.hpp) and the Cairo export
@@ -18,7 +21,7 @@ namespace saltbed::explorer {
 // What the picture shows; each can be switched off (panel and script
 // command `layer NAME on|off`).
 struct ViewLayers {
-  bool bed = true;         // bed spheres, coloured by radius
+  bool bed = true;         // bed spheres by radius; level models: the band under the level
   bool trajectory = true;  // the path and the impact markers
   bool future = true;      // the part of the path computed beyond the cursor
   bool section = true;     // the current section and its start segment l
