@@ -23,7 +23,8 @@ add_executable(saltbed
   table1_command.cpp)
 target_link_libraries(saltbed PRIVATE saltbed::core saltbed::run_rows saltbed::compile_options
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
-# The figures command exists when the render module is built.
+# The commands that draw (figures, accuracy, compare) exist when the render
+# module is built.
 if(SALTBED_BUILD_RENDER)
   target_sources(saltbed PRIVATE accuracy_command.cpp compare_command.cpp figures_command.cpp)
   target_link_libraries(saltbed PRIVATE saltbed::render)
