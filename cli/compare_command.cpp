@@ -100,7 +100,8 @@ void write_compare_csv(const fs::path& file, const std::vector<ModelRow>& rows) 
   std::ostream& o = out.stream();
   o << "model,citation,hops,length_mean,length_se,length_sd,apex_mean,apex_se,apex_sd,"
        "duration_mean,velocity_mean,alpha_mean_deg,alpha_se_deg,alpha_sd_deg,impacts,"
-       "stick_share,fixed_takeoffs,rest,invalid,suspended,step_limit,hops_per_second,seconds\n";
+       "stick_share,fixed_takeoffs,rest,invalid,suspended,step_limit,hops_per_second,seconds,"
+       "length_se_by_trajectory,apex_se_by_trajectory,alpha_se_by_trajectory_deg\n";
   for (const ModelRow& row : rows) {
     const auto scaled = [&](const char* q, const char* field) {
       return csv_number(number_at(hop_stats(row, q)[field]));
@@ -123,7 +124,9 @@ void write_compare_csv(const fs::path& file, const std::vector<ModelRow>& rows) 
       << ',' << outcome(row, "invalid") << ',' << outcome(row, "suspended") << ','
       << outcome(row, "step_limit") << ','
       << csv_number(number_at(row.summary["performance"]["rows_per_second"])) << ','
-      << csv_number(row.seconds) << '\n';
+      << csv_number(row.seconds) << ',' << scaled("length", "stderr_by_trajectory_scaled")
+      << ',' << scaled("apex_height", "stderr_by_trajectory_scaled") << ','
+      << angle("stderr_by_trajectory") << '\n';
   }
   out.commit();
 }
@@ -135,7 +138,10 @@ std::string compare_table(const std::vector<ModelRow>& rows) {
     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ModelRow& row : rows) {
     const auto mean = [&](const char* q) { return number_at(hop_stats(row, q)["mean_scaled"]); };
-    const auto se = [&](const char* q) { return number_at(hop_stats(row, q)["stderr_scaled"]); };
+    // Errors of the mean over independent trajectories (clustered_mean.hpp).
+    const auto se = [&](const char* q) {
+      return number_at(hop_stats(row, q)["stderr_by_trajectory_scaled"]);
+    };
     const nlohmann::json& alpha = impacts(row)["alpha"];
     const bool angles = has_angles(row);
     o << "| " << bed_model_name(row.model) << " | " << bed_model_citation(row.model) << " | "
@@ -145,7 +151,7 @@ std::string compare_table(const std::vector<ModelRow>& rows) {
       << with_error(mean("apex_height"), se("apex_height")) << " | "
       << fixed(mean("duration"), 3) << " | " << fixed(mean("velocity"), 3) << " | "
       << (angles ? with_error(degrees(number_at(alpha["mean"])),
-                              degrees(number_at(alpha["stderr"])))
+                              degrees(number_at(alpha["stderr_by_trajectory"])))
                  : std::string("\u2014"))
       << " | "
       << (angles ? fixed(100.0 * number_at(impacts(row)["stick_share"]), 1) + " %"
@@ -161,9 +167,9 @@ render::ModelResult figure_result(const ModelRow& row) {
   r.model = row.model;
   r.hops = hop_stats(row, "length")["count"].get<std::uint64_t>();
   r.length_mean = number_at(hop_stats(row, "length")["mean_scaled"]);
-  r.length_se = number_at(hop_stats(row, "length")["stderr_scaled"]);
+  r.length_se = number_at(hop_stats(row, "length")["stderr_by_trajectory_scaled"]);
   r.apex_mean = number_at(hop_stats(row, "apex_height")["mean_scaled"]);
-  r.apex_se = number_at(hop_stats(row, "apex_height")["stderr_scaled"]);
+  r.apex_se = number_at(hop_stats(row, "apex_height")["stderr_by_trajectory_scaled"]);
   if (has_angles(row)) {
     const nlohmann::json& histogram = impacts(row)["alpha_histogram_degrees"];
     r.alpha_edges = histogram["edges"].get<std::vector<double>>();
@@ -217,7 +223,8 @@ void run_compare(const CompareOptions& options) {
                 << base.run.trajectories << " trajectories of " << base.run.hops
                 << " hops per model, seed " << base.seed
                 << ", the scene otherwise the same. Saltation hops that ended in an impact "
-                   "(hop 0 left out); means with their standard errors; lengths in D, times "
+                   "(hop 0 left out); means with their standard errors over the independent "
+                   "trajectories (hops of one trajectory are correlated); lengths in D, times "
                    "in D/u*, velocities in u*; \u03b1 is the impact angle of eq. 4 over every "
                    "impact with a contact geometry.\n\n"
                 << table;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "output_file.hpp"
+#include "saltbed/clustered_mean.hpp"
 #include "saltbed/running_stats.hpp"
 
 namespace saltbed::cli {
@@ -26,11 +27,11 @@ namespace {
 
 // Columns of hops.csv that the summary reads.
 constexpr int kHopColumns = 11;
-constexpr int kHopIndex = 1, kHopLength = 4, kHopApex = 5, kHopDuration = 6, kHopVelocity = 7,
+constexpr int kHopTrajectory = 0, kHopIndex = 1, kHopLength = 4, kHopApex = 5, kHopDuration = 6, kHopVelocity = 7,
               kHopOutcome = 8, kHopEvaluations = 10;
 // Columns of collisions.csv that the summary reads.
 constexpr int kCollisionColumns = 28;
-constexpr int kCollisionAlpha = 8, kCollisionVxAfter = 16, kCollisionVyAfter = 17,
+constexpr int kCollisionTrajectory = 0, kCollisionAlpha = 8, kCollisionVxAfter = 16, kCollisionVyAfter = 17,
               kCollisionMode = 22;
 
 // Impact-angle histogram: 36 bins of 5 degrees over (-90, 90] degrees.
@@ -91,6 +92,29 @@ nlohmann::json stats_json(const RunningStats& s, double scale) {
           {"stderr_scaled", s.standard_error() / scale}};
 }
 
+// The same, with the standard error that allows for the correlation of the
+// values of one trajectory (clustered_mean.hpp): "stderr" treats them as
+// independent, "stderr_by_trajectory" does not.
+nlohmann::json stats_json(const RunningStats& s, const ClusteredMean& by_trajectory,
+                          double scale) {
+  nlohmann::json j = stats_json(s, scale);
+  j["trajectories"] = by_trajectory.clusters();
+  j["stderr_by_trajectory"] = by_trajectory.standard_error();
+  j["stderr_by_trajectory_scaled"] = by_trajectory.standard_error() / scale;
+  return j;
+}
+
+// One quantity's two accumulators.
+struct Quantity {
+  RunningStats stats;
+  ClusteredMean by_trajectory;
+  void add(std::uint64_t trajectory, double value) {
+    stats.add(value);
+    by_trajectory.add(trajectory, value);
+  }
+  nlohmann::json json(double scale) const { return stats_json(stats, by_trajectory, scale); }
+};
+
 }  // namespace
 
 void write_hop_row(std::ostream& out, const HopRecord& hop) {
@@ -125,7 +149,8 @@ void write_collision_row(std::ostream& out, const ImpactRecord& record) {
 
 nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diameter,
                               double shear_velocity) {
-  RunningStats length, apex, duration, velocity, evaluations;
+  Quantity length, apex, duration, velocity;
+  RunningStats evaluations;
   std::array<std::uint64_t, kHopOutcomeCount> outcomes{};
   std::uint64_t rows = 0;
   for_each_row(hops_csv, kHopColumns, [&](const auto& f, auto number_of) {
@@ -139,10 +164,11 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
     // Hop 0 is the first descent from the start state, not a saltation
     // hop; hops that did not end in an impact have no length.
     if (number_of(kHopIndex) < 1.0 || outcome != static_cast<int>(HopOutcome::Impact)) return;
-    length.add(number_of(kHopLength));
-    apex.add(number_of(kHopApex));
-    duration.add(number_of(kHopDuration));
-    velocity.add(number_of(kHopVelocity));
+    const auto trajectory = static_cast<std::uint64_t>(number_of(kHopTrajectory));
+    length.add(trajectory, number_of(kHopLength));
+    apex.add(trajectory, number_of(kHopApex));
+    duration.add(trajectory, number_of(kHopDuration));
+    velocity.add(trajectory, number_of(kHopVelocity));
     evaluations.add(number_of(kHopEvaluations));
   });
   nlohmann::json outcome_counts = nlohmann::json::object();
@@ -154,17 +180,18 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
           {"scales",
            {{"diameter", diameter}, {"shear_velocity", shear_velocity}, {"time", time_scale}}},
           {"hops",
-           {{"count", length.count()},
-            {"length", stats_json(length, diameter)},
-            {"apex_height", stats_json(apex, diameter)},
-            {"duration", stats_json(duration, time_scale)},
-            {"velocity", stats_json(velocity, shear_velocity)},
+           {{"count", length.stats.count()},
+            {"length", length.json(diameter)},
+            {"apex_height", apex.json(diameter)},
+            {"duration", duration.json(time_scale)},
+            {"velocity", velocity.json(shear_velocity)},
             {"evaluations", stats_json(evaluations, 1.0)}}},
           {"outcomes", outcome_counts}};
 }
 
 nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv) {
-  RunningStats alpha, rebound_vx, rebound_vy;
+  Quantity alpha;
+  RunningStats rebound_vx, rebound_vy;
   std::vector<std::uint64_t> alpha_histogram(kAlphaBins, 0);
   std::uint64_t stick = 0, slip = 0, takeoff = 0;
   for_each_row(collisions_csv, kCollisionColumns, [&](const auto& f, auto number_of) {
@@ -176,7 +203,7 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv)
       return;
     }
     const double a = number_of(kCollisionAlpha);
-    alpha.add(a);
+    alpha.add(static_cast<std::uint64_t>(number_of(kCollisionTrajectory)), a);
     const double degrees = a * 180.0 / std::numbers::pi;
     const int bin = static_cast<int>(std::floor((degrees + 90.0) / (180.0 / kAlphaBins)));
     alpha_histogram[static_cast<std::size_t>(std::clamp(bin, 0, kAlphaBins - 1))] += 1;
@@ -187,7 +214,7 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv)
   const double impacts = static_cast<double>(stick + slip);
   return {{"count", stick + slip + takeoff},
           {"fixed_takeoffs", takeoff},
-          {"alpha", stats_json(alpha, 1.0)},
+          {"alpha", alpha.json(1.0)},
           {"alpha_histogram_degrees", {{"edges", edges}, {"counts", alpha_histogram}}},
           {"rebound_vx", stats_json(rebound_vx, 1.0)},
           {"rebound_vy", stats_json(rebound_vy, 1.0)},

@@ -14,6 +14,7 @@ find_path(SALTBED_RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED
 add_library(saltbed_core
   src/bed_generator.cpp
   src/bed_model.cpp
+  src/clustered_mean.cpp
   src/basset.cpp
   src/bed_statistics.cpp
   src/collision.cpp

@@ -8,6 +8,7 @@ add_executable(saltbed_tests
   test_basset.cpp
   test_bed_generator.cpp
   test_bed_model.cpp
+  test_clustered_mean.cpp
   test_collision.cpp
   test_contact.cpp
   test_flight_integrator.cpp

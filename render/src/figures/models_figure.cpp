@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/clustered_mean.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/parallel.hpp"
 #include "saltbed/render/figures.hpp"
@@ -211,14 +212,18 @@ std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t t
       const FlightModel model(copy);  // its evaluation counter is per thread
       simulate_trajectory(setup, model, k, collectors[k]);
     });
-    RunningStats length, apex, alpha;
+    // Hops of one trajectory are correlated: the errors are those of the
+    // mean over independent trajectories (clustered_mean.hpp).
+    ClusteredMean length, apex;
+    RunningStats alpha;
     ModelResult r;
     r.model = copy.bed_model.model;
     for (int b = 0; b <= kAlphaBins; ++b) r.alpha_edges.push_back(-90.0 + b * kAlphaBinWidth);
     r.alpha_counts.assign(kAlphaBins, 0);
-    for (const ModelCollector& c : collectors) {
-      for (double v : c.lengths) length.add(v);
-      for (double v : c.apexes) apex.add(v);
+    for (std::size_t k = 0; k < collectors.size(); ++k) {
+      const ModelCollector& c = collectors[k];
+      for (double v : c.lengths) length.add(k, v);
+      for (double v : c.apexes) apex.add(k, v);
       for (double a : c.alphas) {
         alpha.add(a);
         const double degrees = a * 180.0 / std::numbers::pi;
@@ -263,7 +268,7 @@ void draw_model_comparison(Canvas& canvas, std::span<const ModelResult> results,
   canvas.page_text({canvas.width() - legend_w - 6.0, angles.y0 + 92.0},
                    "marks at the top: mean \u03b1", note);
   canvas.page_text({canvas.width() - legend_w - 6.0, angles.y0 + 103.0},
-                   "below: mean \u00b1 2 standard errors;", note);
+                   "below: mean \u00b1 2 s.e. over trajectories;", note);
   canvas.page_text({canvas.width() - legend_w - 6.0, angles.y0 + 114.0},
                    "dashed: the paper's mean", note);
   if (outside > 0) {
