@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "output_file.hpp"
+#include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/bed_model.hpp"
 #include "saltbed/error.hpp"
@@ -274,14 +275,9 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--threads", options->threads,
                       "threads (0: all cores); results do not depend on it")
       ->capture_default_str();
-  command->add_option("--trajectories", options->overrides.trajectories,
-                      "trajectories per model (default: the scene's)");
-  command->add_option("--hops", options->overrides.hops,
-                      "hops per trajectory (default: the scene's)");
-  command->add_option("--seed", options->overrides.seed, "random seed (default: the scene's)");
-  command->add_option("--set", options->overrides.set,
-                      "KEY=VALUE: override a scene key for every model (as in 'saltbed run'; "
-                      "bed.model itself is set by compare)");
+  add_override_options(command, options->overrides,
+                       "trajectories per model (default: the scene's)",
+                       "; for every model (bed.model itself is set by compare)");
   command->add_option("--assets", options->assets, "the assets directory (font)")
       ->capture_default_str();
   command->callback([options] { run_compare(*options); });

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "output_file.hpp"
+#include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/scene_file.hpp"
@@ -153,14 +154,7 @@ void add_run_command(CLI::App& app) {
   command->add_option("--shard", options->shard,
                       "K/N: run the K-th of N contiguous blocks of trajectories (K from 0)")
       ->capture_default_str();
-  command->add_option("--hops", options->overrides.hops,
-                      "hops per trajectory (default: the scene's)");
-  command->add_option("--trajectories", options->overrides.trajectories,
-                      "trajectories (default: the scene's)");
-  command->add_option("--seed", options->overrides.seed, "random seed (default: the scene's)");
-  command->add_option("--set", options->overrides.set,
-                      "KEY=VALUE: override a scene key (dotted, as in the TOML file; the value "
-                      "in TOML syntax, e.g. effects.magnus=true, bed.section_start='\"paper\"')");
+  add_override_options(command, options->overrides, "trajectories (default: the scene's)", "");
   command->callback([options] { run(*options); });
 }
 

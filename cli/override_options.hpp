@@ -1,0 +1,27 @@
+#pragma once
+// The scene overrides (--trajectories, --hops, --seed, --set) that
+// `saltbed run` and `saltbed compare` both take, declared once.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "run_scene.hpp"
+
+namespace saltbed::cli {
+
+// `trajectories_help` says what a trajectory count means for the command
+// (per run, or per model); `set_note` is appended to --set's help.
+inline void add_override_options(CLI::App* command, SceneOverrides& overrides,
+                                 const std::string& trajectories_help,
+                                 const std::string& set_note) {
+  command->add_option("--hops", overrides.hops, "hops per trajectory (default: the scene's)");
+  command->add_option("--trajectories", overrides.trajectories, trajectories_help);
+  command->add_option("--seed", overrides.seed, "random seed (default: the scene's)");
+  command->add_option("--set", overrides.set,
+                      "KEY=VALUE: override a scene key (dotted, as in the TOML file; the value "
+                      "in TOML syntax, e.g. effects.magnus=true, bed.section_start='\"paper\"')" +
+                          set_note);
+}
+
+}  // namespace saltbed::cli
