@@ -258,6 +258,22 @@ TEST(BedModel, SekineKikkawaRunStrikesOnlyLatticeSpheres) {
   }
 }
 
+TEST(BedModel, SekineKikkawaLatticeOriginCanBeFixed) {
+  Scene scene = with_model(BedModel::SekineKikkawa);
+  scene.run.hops = 20;
+  const double d = scene.bed.mean_diameter;
+  set_scene_value(scene, "bed.lattice_origin", "0.1e-3");
+  const Recorder r = run(scene, 6);
+  ASSERT_GT(r.impacts.size(), 60u);
+  for (const ImpactRecord& i : r.impacts) {
+    // Every trajectory's lattice has its spheres at 0.1 mm + i d_b.
+    const double cells = (i.collision.bed.x - 0.1e-3) / d;
+    EXPECT_NEAR(cells, std::round(cells), 1e-9) << i.trajectory << " " << i.hop;
+  }
+  EXPECT_THROW(set_scene_value(scene, "bed.lattice_origin", "0.5e-3"), InputError);
+  EXPECT_THROW(set_scene_value(scene, "bed.lattice_origin", "-1e-5"), InputError);
+}
+
 // --- the level models ----------------------------------------------------------
 
 // zeta recovered from a level collision: b = offset . p on [b_low, R].

@@ -170,6 +170,10 @@ TEST(ExplorerScript, SceneEntriesHoldTheBedModelAndItsParameters) {
   EXPECT_FALSE(level->given);
   EXPECT_EQ(level->value, "");
   EXPECT_EQ(level->comment, "not given: bed.mean_diameter / 2");
+  const SceneEntry* origin = find_entry(entries, "bed.lattice_origin");
+  ASSERT_NE(origin, nullptr);
+  EXPECT_FALSE(origin->given);
+  EXPECT_EQ(origin->comment, "not given: uniform per trajectory");
   set_scene_value(scene, "bed.impact_level", "2e-4");
   entries = scene_entries(scene);
   level = find_entry(entries, "bed.impact_level");
@@ -191,6 +195,7 @@ TEST(ExplorerScript, ModelParametersApplyOnlyToTheirModels) {
     }
     return models;
   };
+  EXPECT_EQ(applies("bed.lattice_origin"), "sekine_kikkawa");
   EXPECT_EQ(applies("bed.impact_level"), "nino_garcia loukertchenko lee_hsu");
   EXPECT_EQ(applies("bed.neighbour_spacing_ratio"), "nino_garcia");
   EXPECT_EQ(applies("bed.placement_segment_ratio"), "loukertchenko");

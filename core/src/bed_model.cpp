@@ -138,6 +138,10 @@ Eigen::Vector2d lee_hsu_takeoff(const BedModelParameters& parameters, double she
 
 void validate(const BedModelParameters& parameters) {
   (void)entry(parameters.model);
+  if (parameters.lattice_origin && !(std::isfinite(*parameters.lattice_origin) &&
+                                     *parameters.lattice_origin >= 0.0)) {
+    throw InputError("bed.lattice_origin must be a finite x (m) >= 0 when given");
+  }
   if (parameters.impact_level && !std::isfinite(*parameters.impact_level)) {
     throw InputError("bed.impact_level must be a finite elevation (m) when given");
   }

@@ -50,6 +50,7 @@ SaltationSetup::SaltationSetup(const Scene& scene, const SaltationLimits& limits
   section_.start = scene_.section_start;
   section_.model = has_bed_spheres(scene_.bed_model.model) ? scene_.bed_model.model
                                                            : BedModel::Kharlamov;
+  section_.lattice_origin = scene_.bed_model.lattice_origin;
   section_.segment_length = segment_length;
   section_.validate();
   validate(scene_.bed_model);

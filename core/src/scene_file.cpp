@@ -347,6 +347,10 @@ const std::vector<KeySpec>& key_specs() {
                         "level models: elevation (m) of the bed surface the grain's lowest "
                         "point reaches at an impact; bed.mean_diameter / 2 when not given",
                         SALTBED_MEMBER(std::optional<double>, bed_model.impact_level)),
+      optional_real_key("bed.lattice_origin",
+                        "sekine_kikkawa: lattice origin x_0 (m), in [0, bed.mean_diameter), the "
+                        "same in every trajectory; uniform per trajectory when not given",
+                        SALTBED_MEMBER(std::optional<double>, bed_model.lattice_origin)),
       real_key("bed.neighbour_spacing_ratio",
                "nino_garcia: distance to the shielding upstream neighbour / d_mean "
                "(dimensionless), > 0",
@@ -798,6 +802,12 @@ void validate_flow(const Scene& scene, const Where& where) {
 void validate_bed_model(const Scene& scene, const Where& where) {
   const BedModelParameters& m = scene.bed_model;
   if (m.impact_level) require_finite(where, "bed.impact_level", *m.impact_level, "m");
+  if (m.lattice_origin && !(*m.lattice_origin >= 0.0 &&
+                            *m.lattice_origin < scene.bed.mean_diameter)) {
+    fail(where, "bed.lattice_origin",
+         "must be in [0, bed.mean_diameter) = [0, " + show(scene.bed.mean_diameter) +
+             ") (m) when given, got " + show(*m.lattice_origin));
+  }
   require_positive(where, "bed.neighbour_spacing_ratio", m.neighbour_spacing_ratio,
                    "dimensionless");
   require_positive(where, "bed.placement_segment_ratio", m.placement_segment_ratio,
@@ -1077,6 +1087,10 @@ std::string scene_to_toml(const Scene& scene) {
       continue;
     }
     if (spec.key == "flow.transport_stage" && !copy.flow.transport_stage) continue;
+    if (spec.key == "bed.lattice_origin" && !copy.bed_model.lattice_origin) {
+      out += "# lattice_origin: not given, uniform per trajectory\n";
+      continue;
+    }
     if (spec.key == "bed.impact_level" && !copy.bed_model.impact_level) {
       out += "# impact_level: not given, bed.mean_diameter / 2\n";
       continue;

@@ -86,8 +86,12 @@ Section::Section(const SectionParameters& parameters, double anchor_x, std::uint
     // and the spheres from the first at or upstream of the stationary
     // start segment's end, so that the section is complete near the anchor.
     const double d = parameters.bed.mean_diameter;
-    RandomStream origin(seed, StreamPurpose::LatticeOrigin, index_a, 0);
-    lattice_origin_ = origin.next_uniform() * d;
+    if (parameters.lattice_origin) {
+      lattice_origin_ = *parameters.lattice_origin;
+    } else {
+      RandomStream origin(seed, StreamPurpose::LatticeOrigin, index_a, 0);
+      lattice_origin_ = origin.next_uniform() * d;
+    }
     next_index_ = static_cast<std::int64_t>(std::floor((start_segment_.hi - lattice_origin_) / d));
     start_segment_ = {lattice_origin_ + static_cast<double>(next_index_) * d,
                       lattice_origin_ + static_cast<double>(next_index_) * d};

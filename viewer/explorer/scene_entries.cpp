@@ -69,7 +69,8 @@ std::vector<SceneEntry> scene_entries(const Scene& scene) {
 
 const std::vector<std::string_view>& bed_model_parameter_keys() {
   static const std::vector<std::string_view> keys{
-      "bed.impact_level", "bed.neighbour_spacing_ratio", "bed.placement_segment_ratio",
+      "bed.lattice_origin", "bed.impact_level", "bed.neighbour_spacing_ratio",
+      "bed.placement_segment_ratio",
       "collision.takeoff_speed_ratio", "collision.takeoff_angle"};
   return keys;
 }
@@ -80,6 +81,7 @@ bool is_bed_model_parameter(std::string_view key) {
 }
 
 bool applies_to_model(std::string_view key, BedModel model) {
+  if (key == "bed.lattice_origin") return model == BedModel::SekineKikkawa;
   if (key == "bed.impact_level") return !has_bed_spheres(model);
   if (key == "bed.neighbour_spacing_ratio") return model == BedModel::NinoGarcia;
   if (key == "bed.placement_segment_ratio") return model == BedModel::Loukertchenko;

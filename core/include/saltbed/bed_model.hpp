@@ -38,7 +38,8 @@ enum class BedModel {
   // grain moving in the plane of one row), elevations Gaussian with the same
   // sigma_y. The bed is fixed along the whole path of a trajectory: the
   // elevation of sphere i is a pure function of (seed, trajectory, i), and
-  // the lattice origin x_0 is uniform on [0, d_b) per trajectory.
+  // the lattice origin x_0 is uniform on [0, d_b) per trajectory (or fixed:
+  // BedModelParameters::lattice_origin).
   SekineKikkawa,
   // Nino & Garcia (1994): no bed geometry. At the impact level the collision
   // angle follows from the incidence angle and a point drawn uniformly on
@@ -80,6 +81,10 @@ struct BedModelParameters {
   // sphere of mean size at the mean elevation, bed.mean_diameter / 2
   // (impact_level()).
   std::optional<double> impact_level;
+  // Sekine & Kikkawa: the lattice origin x_0 (m, in [0, d_b)), the same in
+  // every trajectory. Not given: uniform on [0, d_b) per trajectory, so
+  // that trajectories see independent placements of the lattice.
+  std::optional<double> lattice_origin;
   // Nino & Garcia: the distance (in bed.mean_diameter) from the bed particle
   // to its upstream neighbour at the same elevation, which shields the lower
   // part of it: the random point's range is this times tan(incidence) long.

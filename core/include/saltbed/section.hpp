@@ -47,6 +47,9 @@ struct SectionParameters {
   // spheres (bed_model.hpp), one bed for the whole trajectory index_a. The
   // level models build no section.
   BedModel model = BedModel::Kharlamov;
+  // SekineKikkawa: a fixed lattice origin x_0 (in [0, d_b)); none: drawn
+  // uniformly per trajectory.
+  std::optional<double> lattice_origin;
   SectionStart start = SectionStart::Stationary;
   // l of eq. 5 (length unit of the bed), > 0: the length of the segment on
   // which the first sphere is placed, the mean dx of the bed. Table 1's value
