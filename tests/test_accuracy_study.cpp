@@ -67,6 +67,31 @@ TEST(AccuracyStudy, ErrorsShrinkWithTheToleranceAndVanishAtTheReference) {
   EXPECT_EQ(recommended_setting(study, 0.0), 2);
 }
 
+TEST(AccuracyStudy, LevelModelsHaveNoWrongSphereAndTheirErrorsShrink) {
+  // Nino & Garcia's bed particle is implied by where the grain reaches the
+  // impact level: it moves with the integration, and is never "another
+  // sphere"; the errors still shrink with the tolerance.
+  Scene scene = default_scene();
+  scene.bed_model.model = BedModel::NinoGarcia;
+  AccuracyOptions options;
+  options.trajectories = 2;
+  options.hops = 6;
+  options.repeats = 1;
+  options.confirm_hops = 4;
+  options.settings = {
+      {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-4},
+      {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-8},
+  };
+  const AccuracyStudy study = run_accuracy_study(scene, options);
+  ASSERT_EQ(study.rows.size(), 2u);
+  for (const AccuracyRow& r : study.rows) {
+    EXPECT_EQ(r.failed, 0u);
+    EXPECT_EQ(r.wrong_contact_share, 0.0);
+  }
+  EXPECT_LT(study.rows[1].length.p95, study.rows[0].length.p95);
+  EXPECT_LT(study.rows[1].length.p95, 1e-3);  // D
+}
+
 TEST(AccuracyStudy, EffectsAreSwitchedOneAtATime) {
   const std::vector<EffectRow> rows = run_effects_study(default_scene(), 3, 20);
   ASSERT_EQ(rows.size(), 6u);

@@ -60,8 +60,12 @@ ErrorSummary summarize(std::vector<double> values) {
 }
 
 // Compares hops flown with one setting against the reference ends.
+// `spheres`: the bed model has bed spheres, so a first contact can be with
+// the wrong one; a level model's bed particle is implied by where the grain
+// reaches the level (bed_model.hpp), and only the impact itself can be
+// missed.
 AccuracyRow compare(const NumericsSetting& setting, const std::vector<FlownHop>& reference,
-                    const std::vector<FlownHop>& flown, double D, double u_star) {
+                    const std::vector<FlownHop>& flown, double D, double u_star, bool spheres) {
   AccuracyRow row;
   row.setting = setting;
   std::vector<double> length, apex, alpha, speed;
@@ -87,8 +91,8 @@ AccuracyRow compare(const NumericsSetting& setting, const std::vector<FlownHop>&
     // during the hop sits relative to its trigger point, which moves with
     // the integration by far less than a diameter, so x differs in its last
     // bits even for the same sphere.
-    wrong += a.impact->collision.bed.y != r.impact->collision.bed.y ||
-             a.impact->collision.bed.r != r.impact->collision.bed.r;
+    wrong += spheres && (a.impact->collision.bed.y != r.impact->collision.bed.y ||
+                         a.impact->collision.bed.r != r.impact->collision.bed.r);
   }
   row.length = summarize(std::move(length));
   row.apex = summarize(std::move(apex));
@@ -192,6 +196,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
         static_cast<double>(reference_evaluations) / static_cast<double>(kept.size());
   }
 
+  const bool spheres = has_bed_spheres(reference_scene.bed_model.model);
   const std::size_t total = options.settings.size() + 1;
   for (std::size_t i = 0; i < options.settings.size(); ++i) {
     const NumericsSetting& setting = options.settings[i];
@@ -201,7 +206,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
     double seconds = 0.0;
     const std::vector<FlownHop> ends =
         fly_all(kept, kept.size(), setup, model, options.repeats, seconds);
-    AccuracyRow row = compare(setting, kept_reference, ends, D, u_star);
+    AccuracyRow row = compare(setting, kept_reference, ends, D, u_star, spheres);
     row.seconds_per_hop = seconds;
     study.rows.push_back(row);
     if (progress) progress(i + 1, total);
@@ -218,7 +223,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
   const std::vector<FlownHop> ends = fly_all(kept, count, setup, model, 1, seconds);
   const std::vector<FlownHop> first_reference(kept_reference.begin(),
                                             kept_reference.begin() + static_cast<long>(count));
-  study.confirmation = compare(confirm, first_reference, ends, D, u_star);
+  study.confirmation = compare(confirm, first_reference, ends, D, u_star, spheres);
   study.confirmation.seconds_per_hop = seconds;
   if (progress) progress(total, total);
   return study;
