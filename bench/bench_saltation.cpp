@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <string>
 
 #include "saltbed/impulse_law.hpp"
 #include "saltbed/parallel.hpp"
@@ -44,6 +45,26 @@ void BM_Hop(benchmark::State& state) {
       static_cast<double>(evaluations) / static_cast<double>(hops);
 }
 BENCHMARK(BM_Hop)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
+// One 100-hop trajectory of the default scene under each bed model
+// (bed_model.hpp), in all_bed_models() order: 0 the paper's, 1 Sekine &
+// Kikkawa, 2 Nino & Garcia, 3 Loukertchenko et al., 4 Lee & Hsu.
+void BM_ModelHop(benchmark::State& state) {
+  saltbed::Scene scene = default_scene();
+  scene.bed_model.model = saltbed::all_bed_models()[state.range(0)];
+  scene.run.hops = 100;
+  const saltbed::SaltationSetup setup(scene);
+  const saltbed::FlightModel model(scene);
+  saltbed::SaltationObserver observer;
+  std::uint64_t hops = 0;
+  std::uint64_t trajectory = 0;
+  for (auto _ : state) {
+    hops += saltbed::simulate_trajectory(setup, model, trajectory++, observer).hops;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(hops));
+  state.SetLabel(std::string(saltbed::bed_model_name(scene.bed_model.model)));
+}
+BENCHMARK(BM_ModelHop)->DenseRange(0, saltbed::kBedModelCount - 1)->Unit(benchmark::kMillisecond);
 
 // One impact of the impulse law (eqs. 7 to 11).
 void BM_Impact(benchmark::State& state) {
