@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "saltbed/accuracy_study.hpp"
 #include "saltbed/scene_file.hpp"
@@ -15,19 +17,26 @@ namespace {
 
 Scene default_scene() { return load_scene(SALTBED_ASSETS_DIR "/scenes/default.toml"); }
 
-TEST(AccuracyStudy, ErrorsShrinkWithTheToleranceAndVanishAtTheReference) {
+// A small study: 2 trajectories of 6 hops, one timing run, 4 hops
+// confirmed by the second method.
+AccuracyOptions small_study(std::vector<NumericsSetting> settings) {
   AccuracyOptions options;
   options.trajectories = 2;
   options.hops = 6;
   options.repeats = 1;
   options.confirm_hops = 4;
-  options.settings = {
+  options.settings = std::move(settings);
+  return options;
+}
+
+TEST(AccuracyStudy, ErrorsShrinkWithTheToleranceAndVanishAtTheReference) {
+  const AccuracyOptions options = small_study({
       {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-4},
       {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-8},
       {IntegratorKind::DormandPrince, ContactDetection::Located, kReferenceTolerance},
       {IntegratorKind::ExplicitEuler, ContactDetection::EndOfStep, 1e-3},
       {IntegratorKind::DormandPrince, ContactDetection::Located, 0.1 * kReferenceTolerance},
-  };
+  });
   const AccuracyStudy study = run_accuracy_study(default_scene(), options);
   ASSERT_EQ(study.rows.size(), 5u);
   for (const AccuracyRow& r : study.rows) EXPECT_GE(r.hops, 8u) << r.setting.label();
@@ -73,16 +82,9 @@ TEST(AccuracyStudy, LevelModelsHaveNoWrongSphereAndTheirErrorsShrink) {
   // sphere"; the errors still shrink with the tolerance.
   Scene scene = default_scene();
   scene.bed_model.model = BedModel::NinoGarcia;
-  AccuracyOptions options;
-  options.trajectories = 2;
-  options.hops = 6;
-  options.repeats = 1;
-  options.confirm_hops = 4;
-  options.settings = {
-      {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-4},
-      {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-8},
-  };
-  const AccuracyStudy study = run_accuracy_study(scene, options);
+  const AccuracyStudy study = run_accuracy_study(
+      scene, small_study({{IntegratorKind::DormandPrince, ContactDetection::Located, 1e-4},
+                          {IntegratorKind::DormandPrince, ContactDetection::Located, 1e-8}}));
   ASSERT_EQ(study.rows.size(), 2u);
   for (const AccuracyRow& r : study.rows) {
     EXPECT_EQ(r.failed, 0u);

@@ -98,21 +98,31 @@ Outcomes run_scene(const Scene& scene) {
   return out;
 }
 
-void expect_sound(const Outcomes& o, const std::string& name) {
+// `energy_kept`: false for a model that gives the grain energy by design
+// (Lee & Hsu's fixed take-off).
+void expect_sound(const Outcomes& o, const std::string& name, bool energy_kept = true) {
   EXPECT_EQ(o.checker.non_finite, 0u) << name;
   EXPECT_EQ(o.checker.penetrations, 0u) << name;
-  EXPECT_EQ(o.checker.energy_gains, 0u) << name;
+  if (energy_kept) {
+    EXPECT_EQ(o.checker.energy_gains, 0u) << name;
+  }
 }
 
-class Stability : public ::testing::Test {
- protected:
-  // Traps on: a NaN, an infinity or a division by zero anywhere in the
-  // engine stops the test where it happens.
-  void SetUp() override {
+// Traps on for a test's lifetime: a NaN, an infinity or a division by zero
+// anywhere in the engine stops the test where it happens.
+class FloatingPointTraps {
+ public:
+  FloatingPointTraps() {
     std::feclearexcept(FE_ALL_EXCEPT);
     feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
   }
-  void TearDown() override { fedisableexcept(FE_ALL_EXCEPT); }
+  ~FloatingPointTraps() { fedisableexcept(FE_ALL_EXCEPT); }
+  FloatingPointTraps(const FloatingPointTraps&) = delete;
+  FloatingPointTraps& operator=(const FloatingPointTraps&) = delete;
+};
+
+class Stability : public ::testing::Test {
+  FloatingPointTraps traps_;
 };
 
 TEST_F(Stability, GrazingIncidence) {
@@ -318,12 +328,7 @@ struct ModelCase {
 };
 
 class ModelStability : public ::testing::TestWithParam<ModelCase> {
- protected:
-  void SetUp() override {
-    std::feclearexcept(FE_ALL_EXCEPT);
-    feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
-  }
-  void TearDown() override { fedisableexcept(FE_ALL_EXCEPT); }
+  FloatingPointTraps traps_;
 };
 
 TEST_P(ModelStability, StaysSound) {
@@ -332,11 +337,7 @@ TEST_P(ModelStability, StaysSound) {
   scene.bed_model.model = c.model;
   const Outcomes o = run_scene(scene);
   const std::string name = std::string(c.scene) + " " + std::string(bed_model_name(c.model));
-  EXPECT_EQ(o.checker.non_finite, 0u) << name;
-  EXPECT_EQ(o.checker.penetrations, 0u) << name;
-  if (c.model != BedModel::LeeHsu) {
-    EXPECT_EQ(o.checker.energy_gains, 0u) << name;
-  }
+  expect_sound(o, name, c.model != BedModel::LeeHsu);
   EXPECT_EQ(o.count(HopOutcome::Invalid) + o.count(HopOutcome::StepLimit), 0) << name;
   const std::string scene_name = c.scene;
   const int all = static_cast<int>(o.results.size());

@@ -21,14 +21,12 @@ void require_finite(double value, const char* what) {
   }
 }
 
-// Translational energy with m' (the added mass moves with the grain) plus
-// rotational energy with J; one formula for before and after.
+}  // namespace
+
 double kinetic_energy(const GrainInertia& inertia, const Eigen::Vector2d& velocity, double omega) {
   return 0.5 * inertia.effective_mass * velocity.squaredNorm() +
          0.5 * inertia.moment_of_inertia * omega * omega;
 }
-
-}  // namespace
 
 std::string_view impact_mode_name(ImpactMode mode) {
   switch (mode) {

@@ -165,7 +165,9 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
   const FlightModel& model = *model_;
   const double diameter = scene.particle.diameter;
   const double r = 0.5 * diameter;
-  const double level = setup_->trigger_height() + r;  // centre height of the trigger
+  // Centre height of the trigger; for the level models, of the impact level
+  // (their trigger height is model_reachable_top, bed_model.hpp).
+  const double level = setup_->trigger_height() + r;
   const double r_max = setup_->section().bed.max_radius();
   const double max_height = limits.max_height_ratio * diameter;
   // Below every sphere's bottom (the mirror of the highest top) a grain
@@ -190,7 +192,6 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
                   observer);
   }
   const bool level_model = !has_bed_spheres(scene.bed_model.model);
-  const double level_centre = setup_->trigger_height() + r;  // level models' impact height
   if (level_model && hop_.steps == 0 && hop_.hop > 0 && state_.velocity.y() <= 0.0) {
     // A rebound that still descends: no bed geometry stops it, so the grain
     // collides again at once, with a new draw (a hop of zero length; the
@@ -249,18 +250,24 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
                   observer);
   }
   observer.on_step(index_, step);
+  // A grain that strikes the bed while still rising has its apex at the
+  // contact, not where the step's path would have gone after it.
+  const auto cut_apex_at = [&](double contact_time) {
+    if (top_time > contact_time) {
+      hop_.apex_y = std::max(
+          {apex_before_step, step.position(raw.t0).y(), step.position(contact_time).y()});
+    }
+  };
 
   if (level_model) {
     // After an impact the grain starts at the level, rising: only a later
     // descent through it is the next impact.
     double from = raw.t0;
-    if (step.position(raw.t0).y() <= level_centre) from = std::max(from, top_time);
-    const std::optional<double> hit = first_time_at_or_below(step, level_centre, from, raw.t1);
+    if (step.position(raw.t0).y() <= level) from = std::max(from, top_time);
+    const std::optional<double> hit = first_time_at_or_below(step, level, from, raw.t1);
     if (hit && step.velocity(*hit).y() < 0.0) {
       GrainState before{step.position(*hit), step.velocity(*hit), step.omega(*hit)};
-      if (top_time > *hit) {
-        hop_.apex_y = std::max({apex_before_step, step.position(raw.t0).y(), before.position.y()});
-      }
+      cut_apex_at(*hit);
       CollisionRecord collision;
       try {
         collision = level_collision(*hit, before);
@@ -330,12 +337,7 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
         collision.section = {section_->parameters().start, section_->anchor_x(),
                              section_->start_segment(), section_->spheres()};
       }
-      // A grain that strikes a sphere while still rising has its apex at
-      // the contact, not where the step's path would have gone after it.
-      if (top_time > contact->time) {
-        hop_.apex_y = std::max({apex_before_step, step.position(raw.t0).y(),
-                                step.position(contact->time).y()});
-      }
+      cut_apex_at(contact->time);
       return complete_impact(std::move(collision), touching.position, contact->overlap_at_start,
                              observer);
     }
@@ -426,12 +428,8 @@ CollisionRecord TrajectoryStepper::level_collision(double t, const GrainState& b
     result.v_n_after = v.y();
     result.v_tau_after = v.x();
     result.v_tau_contact_after = v.x();
-    const auto energy = [&inertia](const Eigen::Vector2d& u, double w) {
-      return 0.5 * inertia.effective_mass * u.squaredNorm() +
-             0.5 * inertia.moment_of_inertia * w * w;
-    };
-    result.energy_before = energy(before.velocity, before.omega);
-    result.energy_after = energy(v, 0.0);
+    result.energy_before = kinetic_energy(inertia, before.velocity, before.omega);
+    result.energy_after = kinetic_energy(inertia, v, 0.0);
     result.inertia = inertia;
     collision.bed = {before.position.x(), before.position.y() - r, 0.0};
     collision.has_geometry = false;

@@ -87,6 +87,10 @@ struct GrainInertia {
 // Validates both arguments (InputError) and returns the derived quantities.
 GrainInertia grain_inertia(const GrainProperties& grain, const ImpactParameters& parameters);
 
+// Translational energy with m' (the added mass moves with the grain) plus
+// rotational energy with J (J): one formula for before and after an impact.
+double kinetic_energy(const GrainInertia& inertia, const Eigen::Vector2d& velocity, double omega);
+
 // The grain just before the impact.
 struct GrainState {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre (m)
