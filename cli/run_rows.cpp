@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "output_file.hpp"
+#include "saltbed/angle_histogram.hpp"
 #include "saltbed/clustered_mean.hpp"
 #include "saltbed/running_stats.hpp"
 
@@ -34,8 +35,6 @@ constexpr int kCollisionColumns = 28;
 constexpr int kCollisionTrajectory = 0, kCollisionAlpha = 8, kCollisionVxAfter = 16, kCollisionVyAfter = 17,
               kCollisionMode = 22;
 
-// Impact-angle histogram: 36 bins of 5 degrees over (-90, 90] degrees.
-constexpr int kAlphaBins = 36;
 
 std::string n(double value) { return format_number(value); }
 
@@ -192,7 +191,7 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
 nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv) {
   Quantity alpha;
   RunningStats rebound_vx, rebound_vy;
-  std::vector<std::uint64_t> alpha_histogram(kAlphaBins, 0);
+  AngleHistogram alpha_histogram;
   std::uint64_t stick = 0, slip = 0, takeoff = 0;
   for_each_row(collisions_csv, kCollisionColumns, [&](const auto& f, auto number_of) {
     rebound_vx.add(number_of(kCollisionVxAfter));
@@ -204,18 +203,15 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv)
     }
     const double a = number_of(kCollisionAlpha);
     alpha.add(static_cast<std::uint64_t>(number_of(kCollisionTrajectory)), a);
-    const double degrees = a * 180.0 / std::numbers::pi;
-    const int bin = static_cast<int>(std::floor((degrees + 90.0) / (180.0 / kAlphaBins)));
-    alpha_histogram[static_cast<std::size_t>(std::clamp(bin, 0, kAlphaBins - 1))] += 1;
+    alpha_histogram.add(a);
     (f[kCollisionMode] == "stick" ? stick : slip) += 1;
   });
-  std::vector<double> edges;
-  for (int k = 0; k <= kAlphaBins; ++k) edges.push_back(-90.0 + k * 180.0 / kAlphaBins);
   const double impacts = static_cast<double>(stick + slip);
   return {{"count", stick + slip + takeoff},
           {"fixed_takeoffs", takeoff},
           {"alpha", alpha.json(1.0)},
-          {"alpha_histogram_degrees", {{"edges", edges}, {"counts", alpha_histogram}}},
+          {"alpha_histogram_degrees",
+           {{"edges", alpha_histogram.edges_degrees}, {"counts", alpha_histogram.counts}}},
           {"rebound_vx", stats_json(rebound_vx, 1.0)},
           {"rebound_vy", stats_json(rebound_vy, 1.0)},
           {"stick_share", impacts > 0 ? static_cast<double>(stick) / impacts : 0.0},

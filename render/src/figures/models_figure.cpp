@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/angle_histogram.hpp"
 #include "saltbed/clustered_mean.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/parallel.hpp"
@@ -25,10 +26,6 @@
 namespace saltbed::render {
 
 namespace {
-
-// summary.json's impact-angle bins: 36 of 5 degrees over (-90, 90].
-constexpr int kAlphaBins = 36;
-constexpr double kAlphaBinWidth = 180.0 / kAlphaBins;
 
 // What one trajectory reports, kept in order so that the ensemble's
 // statistics are added in trajectory order, as summary.json adds them.
@@ -92,8 +89,8 @@ std::uint64_t draw_angle_panel(Canvas& canvas, const Rect& area,
     hi = 90.0;
     top = 1.0;
   }
-  lo = std::max(-90.0, std::floor((lo - kAlphaBinWidth) / 10.0) * 10.0);
-  hi = std::min(90.0, std::ceil((hi + kAlphaBinWidth) / 10.0) * 10.0);
+  lo = std::max(-90.0, std::floor((lo - kAngleBinDegrees) / 10.0) * 10.0);
+  hi = std::min(90.0, std::ceil((hi + kAngleBinDegrees) / 10.0) * 10.0);
   std::uint64_t outside = 0;
   for (const ModelResult& r : results) {
     if (!has_angles(r)) continue;
@@ -218,20 +215,18 @@ std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t t
     RunningStats alpha;
     ModelResult r;
     r.model = copy.bed_model.model;
-    for (int b = 0; b <= kAlphaBins; ++b) r.alpha_edges.push_back(-90.0 + b * kAlphaBinWidth);
-    r.alpha_counts.assign(kAlphaBins, 0);
+    AngleHistogram histogram;
     for (std::size_t k = 0; k < collectors.size(); ++k) {
       const ModelCollector& c = collectors[k];
       for (double v : c.lengths) length.add(k, v);
       for (double v : c.apexes) apex.add(k, v);
       for (double a : c.alphas) {
         alpha.add(a);
-        const double degrees = a * 180.0 / std::numbers::pi;
-        const int bin = static_cast<int>(std::floor((degrees + 90.0) / kAlphaBinWidth));
-        r.alpha_counts[static_cast<std::size_t>(std::clamp(bin, 0, kAlphaBins - 1))] += 1;
+        histogram.add(a);
       }
     }
-    if (!has_contact_geometry(r.model)) r.alpha_counts.clear();
+    r.alpha_edges = std::move(histogram.edges_degrees);
+    if (has_contact_geometry(r.model)) r.alpha_counts = std::move(histogram.counts);
     const double d = copy.particle.diameter;
     r.hops = length.count();
     r.length_mean = length.mean() / d;
