@@ -107,6 +107,11 @@ void draw_work_precision(Canvas& canvas, const AccuracyStudy& study, std::string
   std::vector<LegendEntry> entries;
   for (IntegratorKind kind : {IntegratorKind::ExplicitEuler, IntegratorKind::RungeKutta4,
                               IntegratorKind::ExponentialEuler, IntegratorKind::DormandPrince}) {
+    // Only the integrators the study swept (--integrator picks one).
+    const bool studied = std::any_of(study.rows.begin(), study.rows.end(), [kind](const auto& r) {
+      return r.setting.integrator == kind;
+    });
+    if (!studied) continue;
     entries.push_back({integrator_title(kind), {integrator_color(kind), 1.4, {}}, {}, false});
   }
   draw_legend(canvas, {whole.x0, whole.y1 + 34.0}, entries, 8.0);
