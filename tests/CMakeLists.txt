@@ -129,3 +129,19 @@ if(SALTBED_BUILD_VIEWER)
              -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_cli_test.cmake)
   endif()
 endif()
+
+# The seeded-output contract (tests/seeded/): the SHA-256 of every seeded
+# run's outputs at small sizes, kept in seeded_outputs.sha256. The target
+# update_seeded_hashes rewrites that file, for a commit that says why.
+if(SALTBED_BUILD_CLI)
+  set(seeded_args -DSALTBED=$<TARGET_FILE:saltbed> -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes
+                  -DHASHES=${CMAKE_CURRENT_SOURCE_DIR}/seeded/seeded_outputs.sha256)
+  add_test(NAME seeded_outputs COMMAND ${CMAKE_COMMAND} ${seeded_args}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seeded_work
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/seeded/seeded_outputs.cmake)
+  add_custom_target(update_seeded_hashes
+                    COMMAND ${CMAKE_COMMAND} ${seeded_args} -DUPDATE=ON
+                            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seeded_update
+                            -P ${CMAKE_CURRENT_SOURCE_DIR}/seeded/seeded_outputs.cmake
+                    COMMENT "Rewriting tests/seeded/seeded_outputs.sha256" VERBATIM)
+endif()
