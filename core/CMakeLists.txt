@@ -12,6 +12,13 @@ find_path(SALTBED_RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED
           DOC "Random123 counter-based generators (Debian: librandom123-dev)")
 
 add_library(saltbed_core
+  src/bed/lattice_row.cpp
+  src/bed/lee_hsu.cpp
+  src/bed/level_bed.cpp
+  src/bed/level_contact.cpp
+  src/bed/loukertchenko.cpp
+  src/bed/nino_garcia.cpp
+  src/bed/sphere_bed.cpp
   src/bed_generator.cpp
   src/bed_model.cpp
   src/clustered_mean.cpp

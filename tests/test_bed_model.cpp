@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "saltbed/bed_model.hpp"
+#include "saltbed/lattice_row.hpp"
+#include "saltbed/lee_hsu.hpp"
+#include "saltbed/loukertchenko.hpp"
+#include "saltbed/nino_garcia.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "saltbed/bed_model.hpp"
+#include "saltbed/lee_hsu.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/scene_file.hpp"
 #include "saltbed/trajectory_stepper.hpp"

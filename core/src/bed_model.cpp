@@ -2,28 +2,62 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 
+#include "bed/bed_families.hpp"
+#include "saltbed/bed_interaction.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/random_stream.hpp"
+#include "saltbed/section.hpp"
 
 namespace saltbed {
 
 namespace {
 
+// Trigger heights (m): where a descending grain's lowest point starts the
+// model's impact search.
+// Kharlamov: the highest top a sphere can have (elevation and radius are
+// bounded by kMaxNormalDeviate), so that no contact is missed; the paper's
+// algorithm: its 3 sigma_y.
+double kharlamov_trigger(const BedModelParameters& /*m*/, const BedParameters& bed,
+                         SectionStart start) {
+  return start == SectionStart::Paper ? paper_trigger_height(bed) : reachable_top_height(bed);
+}
+// Sekine & Kikkawa: equal spheres, only the elevation is random.
+double lattice_trigger(const BedModelParameters& /*m*/, const BedParameters& bed,
+                       SectionStart /*start*/) {
+  return kMaxNormalDeviate * bed.elevation_sd() + bed.mean_radius();
+}
+// Level models: their impact level.
+double level_trigger(const BedModelParameters& m, const BedParameters& bed,
+                     SectionStart /*start*/) {
+  return impact_level(m, bed);
+}
+
+// One row per bed model: adding a model is its file in core/src/bed/ and a
+// row here.
 struct ModelEntry {
   BedModel model;
   std::string_view name;
   std::string_view citation;
+  bool sphere_bed;        // the first family: bed spheres the grain strikes
+  bool contact_geometry;  // every impact has a collision angle and a normal
+  double (*trigger_height)(const BedModelParameters&, const BedParameters&, SectionStart);
+  std::unique_ptr<BedInteraction> (*make)(const SaltationSetup&);
 };
 
-constexpr std::array<ModelEntry, kBedModelCount> kModels{{
-    {BedModel::Kharlamov, "kharlamov", "Kharlamov (the paper)"},
-    {BedModel::SekineKikkawa, "sekine_kikkawa", "Sekine & Kikkawa (1992)"},
-    {BedModel::NinoGarcia, "nino_garcia", "Nino & Garcia (1994)"},
-    {BedModel::Loukertchenko, "loukertchenko", "Loukertchenko et al. (2002)"},
-    {BedModel::LeeHsu, "lee_hsu", "Lee & Hsu (1994)"},
+const std::array<ModelEntry, kBedModelCount> kModels{{
+    {BedModel::Kharlamov, "kharlamov", "Kharlamov (the paper)", true, true, &kharlamov_trigger,
+     &bed::make_sphere_bed},
+    {BedModel::SekineKikkawa, "sekine_kikkawa", "Sekine & Kikkawa (1992)", true, true,
+     &lattice_trigger, &bed::make_sphere_bed},
+    {BedModel::NinoGarcia, "nino_garcia", "Nino & Garcia (1994)", false, true, &level_trigger,
+     &bed::make_nino_garcia_bed},
+    {BedModel::Loukertchenko, "loukertchenko", "Loukertchenko et al. (2002)", false, true,
+     &level_trigger, &bed::make_loukertchenko_bed},
+    {BedModel::LeeHsu, "lee_hsu", "Lee & Hsu (1994)", false, false, &level_trigger,
+     &bed::make_lee_hsu_bed},
 }};
 
 constexpr std::array<BedModel, kBedModelCount> kOrder{
@@ -57,83 +91,25 @@ BedModel parse_bed_model(std::string_view name) {
 
 const BedModel* all_bed_models() { return kOrder.data(); }
 
-bool has_bed_spheres(BedModel model) {
-  return model == BedModel::Kharlamov || model == BedModel::SekineKikkawa;
-}
+bool has_bed_spheres(BedModel model) { return entry(model).sphere_bed; }
 
-bool has_contact_geometry(BedModel model) { return model != BedModel::LeeHsu; }
+bool has_contact_geometry(BedModel model) { return entry(model).contact_geometry; }
 
 double impact_level(const BedModelParameters& parameters, const BedParameters& bed) {
   return parameters.impact_level.value_or(bed.mean_radius());
 }
 
 double model_reachable_top(const BedModelParameters& parameters, const BedParameters& bed) {
-  switch (parameters.model) {
-    case BedModel::Kharlamov:
-      return kMaxNormalDeviate * bed.elevation_sd() + bed.max_radius();
-    case BedModel::SekineKikkawa:
-      // Equal spheres: only the elevation is random.
-      return kMaxNormalDeviate * bed.elevation_sd() + bed.mean_radius();
-    case BedModel::Loukertchenko:
-    case BedModel::NinoGarcia:
-    case BedModel::LeeHsu:
-      return impact_level(parameters, bed);
-  }
-  return 0.0;
+  return model_trigger_height(parameters, bed, SectionStart::Stationary);
 }
 
-LevelContact straight_path_contact(double theta, double b, double contact_distance) {
-  // The path: direction u = (cos theta, -sin theta), its normal on the upper
-  // side p = (sin theta, cos theta). The first touch is at b p - s u with
-  // s = sqrt(R^2 - b^2) still to go to the point nearest the centre.
-  const double R = contact_distance;
-  const Eigen::Vector2d u(std::cos(theta), -std::sin(theta));
-  const Eigen::Vector2d p(std::sin(theta), std::cos(theta));
-  const double s = std::sqrt(std::max(0.0, R * R - b * b));
-  LevelContact contact;
-  contact.offset = b * p - s * u;
-  contact.alpha = std::atan2(-contact.offset.x(), contact.offset.y());
-  return contact;
+double model_trigger_height(const BedModelParameters& parameters, const BedParameters& bed,
+                            SectionStart start) {
+  return entry(parameters.model).trigger_height(parameters, bed, start);
 }
 
-LevelContact nino_garcia_contact(double theta, double zeta, double contact_distance,
-                                 double spacing) {
-  // A path passing the bed centre at signed distance b crosses the centre's
-  // vertical at height h = b / cos theta. It touches the particle for
-  // b <= R and clears the upstream neighbour (centre at -spacing on the
-  // same level) for b >= R - spacing sin theta. h uniform on its range
-  // (Nino & Garcia's random point) is b uniform on
-  // [max(-R, R - spacing sin theta), R].
-  const double R = contact_distance;
-  const double b_low = std::max(-R, R - spacing * std::sin(theta));
-  return straight_path_contact(theta, b_low + zeta * (R - b_low), R);
-}
-
-DrawnContact loukertchenko_contact(double theta, double radius_deviate, double zeta,
-                                   double grain_radius, const BedParameters& bed,
-                                   double segment_length) {
-  const double r_b = bed.mean_radius() + bed.radius_sd() * radius_deviate;
-  const double R = grain_radius + r_b;
-  // A particle centred a distance dx downstream of the grazing position
-  // lies b = R - dx sin(theta) from the path: dx uniform on the segment is
-  // b uniform on [R - segment sin theta, R], cut at -R (a segment longer
-  // than the particle's shadow on the level of its centre).
-  const double b_low = std::max(-R, R - segment_length * std::sin(theta));
-  DrawnContact drawn;
-  drawn.contact = straight_path_contact(theta, R - zeta * (R - b_low), R);  // zeta = 0: a graze
-  drawn.bed_radius = r_b;
-  return drawn;
-}
-
-Sphere lattice_sphere(std::int64_t i, double x0, double elevation_deviate,
-                      const BedParameters& bed) {
-  return {x0 + static_cast<double>(i) * bed.mean_diameter, elevation_deviate * bed.elevation_sd(),
-          bed.mean_radius()};
-}
-
-Eigen::Vector2d lee_hsu_takeoff(const BedModelParameters& parameters, double shear_velocity) {
-  const double speed = parameters.takeoff_speed_ratio * shear_velocity;
-  return {speed * std::cos(parameters.takeoff_angle), speed * std::sin(parameters.takeoff_angle)};
+std::unique_ptr<BedInteraction> make_bed_interaction(const SaltationSetup& setup) {
+  return entry(setup.scene().bed_model.model).make(setup);
 }
 
 void validate(const BedModelParameters& parameters) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "saltbed/collision_angle.hpp"
 #include "saltbed/error.hpp"
 
 namespace saltbed {
@@ -14,10 +15,7 @@ ContactGeometry contact_geometry(const Eigen::Vector2d& grain, double grain_radi
                                  const Sphere& bed) {
   ContactGeometry geometry;
   const Eigen::Vector2d offset = grain - Eigen::Vector2d(bed.x, bed.y);
-  // Eq. 4 as atan2: the angle of n from the vertical, positive when the bed
-  // sphere lies downstream of the grain. Coincident centres (never a real
-  // contact) give alpha = 0 instead of a NaN.
-  geometry.alpha = std::atan2(bed.x - grain.x(), grain.y() - bed.y);
+  geometry.alpha = collision_angle(offset);
   geometry.normal = Eigen::Vector2d(-std::sin(geometry.alpha), std::cos(geometry.alpha));
   if (offset.norm() > 0.0) geometry.normal = offset / offset.norm();
   geometry.tangent = Eigen::Vector2d(geometry.normal.y(), -geometry.normal.x());

@@ -7,6 +7,7 @@
 #include <string>
 #include <system_error>
 
+#include "saltbed/collision_angle.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
 
@@ -141,8 +142,7 @@ ImpactResult resolve_impact(const GrainState& grain, const GrainProperties& prop
   // -0.0 component (flat contact) into 0.0, so that printed frames read clean.
   result.tangent = Eigen::Vector2d(n.y() + 0.0, -n.x() + 0.0);
   const Eigen::Vector2d& tau = result.tangent;
-  // Eq. 4, as atan2 so that y = y_b (alpha = +-90 degrees) is defined.
-  result.alpha = std::atan2(bed.x - grain.position.x(), grain.position.y() - bed.y);
+  result.alpha = collision_angle({dx, dy});
   result.contact_point = grain.position - r * n;
 
   result.v_n_before = grain.velocity.dot(n);

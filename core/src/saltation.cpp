@@ -59,14 +59,10 @@ SaltationSetup::SaltationSetup(const Scene& scene, const SaltationLimits& limits
   grain_.validate();
   scene_.collision.validate();
   // The paper's algorithm builds its section at 3 sigma_y; saltbed's
-  // default at the highest top a sphere can have, so no contact is missed.
-  // The other models: the highest top of their spheres, or their impact
-  // level (bed_model.hpp).
-  trigger_height_ = scene_.bed_model.model != BedModel::Kharlamov
-                        ? model_reachable_top(scene_.bed_model, scene_.bed)
-                    : scene_.section_start == SectionStart::Paper
-                        ? paper_trigger_height(scene_.bed)
-                        : reachable_top_height(scene_.bed);
+  // default at the highest top a sphere can have, so no contact is missed;
+  // the level models at their impact level (bed_model.hpp).
+  trigger_height_ =
+      model_trigger_height(scene_.bed_model, scene_.bed, scene_.section_start);
   const double submerged = scene_.particle.density / scene_.fluid.density - 1.0;
   rest_speed_ = limits_.rest_speed_ratio *
                 std::sqrt(submerged * scene_.forces.gravity * scene_.particle.diameter);

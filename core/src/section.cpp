@@ -66,6 +66,30 @@ double draw_first_x(const Interval& segment, std::uint64_t seed, std::uint64_t a
   return segment.lo + stream.next_uniform() * segment.width();
 }
 
+// The model's source of spheres, starting in `segment`. The lattice exists
+// everywhere: one row for the whole trajectory index_a, from its first
+// sphere at or upstream of the segment's end, so that the section is
+// complete near the anchor; the segment shrinks to that sphere's centre.
+std::variant<BedGenerator, LatticeRow> sphere_source(const SectionParameters& p,
+                                                     Interval& segment, std::uint64_t seed,
+                                                     std::uint64_t index_a,
+                                                     std::uint64_t index_b) {
+  if (p.model == BedModel::SekineKikkawa) {
+    LatticeRow row(p.bed, p.lattice_origin, seed, index_a, segment.hi);
+    segment = {row.first_x(), row.first_x()};
+    return row;
+  }
+  return BedGenerator(p.bed, RandomStream(seed, StreamPurpose::SectionDraws, index_a, index_b),
+                      draw_first_x(segment, seed, index_a, index_b));
+}
+
+void require_sphere_bed(const SectionParameters& p) {
+  if (!has_bed_spheres(p.model)) {
+    throw InputError("section: the bed model " + std::string(bed_model_name(p.model)) +
+                     " builds no bed section");
+  }
+}
+
 }  // namespace
 
 Section::Section(const SectionParameters& parameters, double anchor_x, std::uint64_t seed,
@@ -75,45 +99,14 @@ Section::Section(const SectionParameters& parameters, double anchor_x, std::uint
       start_segment_(start_segment_for(parameters, anchor_x)),
       max_radius_(parameters.model == BedModel::SekineKikkawa ? parameters.bed.mean_radius()
                                                               : parameters.bed.max_radius()),
-      seed_(seed),
-      lattice_key_(index_a) {
-  if (!has_bed_spheres(parameters.model)) {
-    throw InputError("section: the bed model " + std::string(bed_model_name(parameters.model)) +
-                     " builds no bed section");
-  }
-  if (parameters.model == BedModel::SekineKikkawa) {
-    // One lattice for the whole trajectory: its origin uniform on [0, d_b),
-    // and the spheres from the first at or upstream of the stationary
-    // start segment's end, so that the section is complete near the anchor.
-    const double d = parameters.bed.mean_diameter;
-    if (parameters.lattice_origin) {
-      lattice_origin_ = *parameters.lattice_origin;
-    } else {
-      RandomStream origin(seed, StreamPurpose::LatticeOrigin, index_a, 0);
-      lattice_origin_ = origin.next_uniform() * d;
-    }
-    next_index_ = static_cast<std::int64_t>(std::floor((start_segment_.hi - lattice_origin_) / d));
-    start_segment_ = {lattice_origin_ + static_cast<double>(next_index_) * d,
-                      lattice_origin_ + static_cast<double>(next_index_) * d};
-  } else {
-    generator_.emplace(parameters.bed,
-                       RandomStream(seed, StreamPurpose::SectionDraws, index_a, index_b),
-                       draw_first_x(start_segment_, seed, index_a, index_b));
-  }
+      source_((require_sphere_bed(parameters),
+               sphere_source(parameters, start_segment_, seed, index_a, index_b))) {
   spheres_.push_back(next_sphere());
   first_x_ = spheres_.front().x;
 }
 
 Sphere Section::next_sphere() {
-  if (generator_) return generator_->next();
-  // Sekine & Kikkawa: sphere i's elevation is a pure function of (seed,
-  // trajectory, i), so every section of a trajectory sees the same bed.
-  RandomStream stream(seed_, StreamPurpose::LatticeElevations, lattice_key_,
-                      static_cast<std::uint64_t>(next_index_));
-  const Sphere sphere = lattice_sphere(next_index_, lattice_origin_, stream.next_normal(),
-                                       parameters_.bed);
-  ++next_index_;
-  return sphere;
+  return std::visit([](auto& source) { return source.next(); }, source_);
 }
 
 void Section::extend_to(double x, double grain_radius) {

@@ -122,7 +122,7 @@ void Session::begin_hop_track() {
 }
 
 void Session::record_section() {
-  const std::optional<Section>& section = frontier_->section();
+  const Section* section = frontier_->section();
   if (!section) return;
   const std::uint64_t number = frontier_->sections_built() - 1;
   if (history_.sections.empty() || history_.sections.back().number != number ||

@@ -16,16 +16,16 @@
 //   the grain's centre minus R n) or, for Lee & Hsu, the take-off itself.
 //
 // Each choice the original descriptions leave open is a parameter of
-// BedModelParameters, named in docs/models.md.
+// BedModelParameters, named in docs/models.md. Each model is one file of
+// core/src/bed/ behind the BedInteraction interface (bed_interaction.hpp)
+// and one row of the table in bed_model.cpp; the geometry of each is
+// public in its own header (lattice_row.hpp, nino_garcia.hpp,
+// loukertchenko.hpp, lee_hsu.hpp).
 
-#include <Eigen/Core>
-
-#include <cstdint>
 #include <optional>
 #include <string_view>
 
 #include "saltbed/bed_parameters.hpp"
-#include "saltbed/sphere.hpp"
 
 namespace saltbed {
 
@@ -110,54 +110,13 @@ double impact_level(const BedModelParameters& parameters, const BedParameters& b
 // contact is missed. Level models: their impact level.
 double model_reachable_top(const BedModelParameters& parameters, const BedParameters& bed);
 
-// A collision without a bed: where the grain's centre is relative to the
-// bed particle's centre at the first touch, and the collision angle.
-struct LevelContact {
-  Eigen::Vector2d offset;  // grain centre - bed particle centre
-  double alpha = 0.0;      // rad, eq. 4: atan((x_b - x) / (y - y_b))
-};
-
-// The first touch of a straight path with a bed particle: the grain
-// centre relative to the particle's centre when its path, descending at
-// incidence theta, passes the centre at signed distance b (on the upper
-// side; |b| <= R = contact_distance).
-LevelContact straight_path_contact(double theta, double b, double contact_distance);
-
-// Nino & Garcia's geometry. A grain descends at incidence angle theta (rad,
-// below the horizontal, in (0, pi/2]) along a straight path towards a bed
-// particle; contact_distance is the sum of the radii R, spacing the
-// distance to the upstream neighbour at the same elevation. The path crosses
-// the vertical through the bed particle's centre at a height above it that
-// zeta (in [0, 1]) places uniformly on its range: from the lowest at which
-// the path clears the neighbour (zeta = 0) to the highest at which it still
-// touches the particle, a graze (zeta = 1). Returns the grain centre at the
-// first touch relative to the bed particle's centre (length R) and the
-// collision angle of eq. 4.
-LevelContact nino_garcia_contact(double theta, double zeta, double contact_distance,
-                                 double spacing);
-
-// Loukertchenko et al.'s collision for a grain of radius grain_radius
-// descending at incidence theta (rad, in (0, pi/2]): the bed particle's
-// radius r_b = r_mean + sigma_r r_mean z (z a standard normal; r_b > 0 is
-// the caller's to ensure) and its centre uniform (zeta in [0, 1]) on a
-// horizontal segment of length segment_length that starts where the
-// straight incoming path just grazes it. The collision is the path's first
-// touch: its angle, and its height above the particle's centre.
-struct DrawnContact {
-  LevelContact contact;  // offset: grain centre - particle centre
-  double bed_radius = 0.0;
-};
-DrawnContact loukertchenko_contact(double theta, double radius_deviate, double zeta,
-                                   double grain_radius, const BedParameters& bed,
-                                   double segment_length);
-
-// Sekine & Kikkawa's sphere i for lattice origin x0 and elevation deviate z
-// (standard normal): centre (x0 + i d_b, z sigma_y), radius d_b / 2.
-Sphere lattice_sphere(std::int64_t i, double x0, double elevation_deviate,
-                      const BedParameters& bed);
-
-// Lee & Hsu's take-off velocity (m/s).
-Eigen::Vector2d lee_hsu_takeoff(const BedModelParameters& parameters, double shear_velocity);
+// Where a descending grain's lowest point starts the model's impact search
+// (m, paper frame): model_reachable_top, except for the paper's own
+// algorithm (Kharlamov with section_start = "paper"), which builds its
+// section at 3 sigma_y (section.hpp paper_trigger_height).
+enum class SectionStart;
+double model_trigger_height(const BedModelParameters& parameters, const BedParameters& bed,
+                            SectionStart start);
 
 // Throws InputError naming the field and its range.
 void validate(const BedModelParameters& parameters);

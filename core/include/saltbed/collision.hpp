@@ -42,12 +42,6 @@ struct CollisionRecord {
   bool has_geometry = true;
 };
 
-// Which trigger height builds the section.
-enum class SectionTrigger {
-  Reachable,  // the highest top any sphere can have: no contact is missed
-  Paper,      // the paper's 3 sigma_y: the grain may already be in contact
-};
-
 struct CollisionSearchOptions {
   SectionTrigger trigger = SectionTrigger::Reachable;
   ContactOptions contact;

@@ -19,13 +19,14 @@
 
 #include <cstdint>
 #include <limits>
-#include <string_view>
-#include <vector>
-
 #include <optional>
+#include <string_view>
+#include <variant>
+#include <vector>
 
 #include "saltbed/bed_generator.hpp"
 #include "saltbed/bed_model.hpp"
+#include "saltbed/lattice_row.hpp"
 #include "saltbed/bed_parameters.hpp"
 #include "saltbed/outline.hpp"
 #include "saltbed/sphere.hpp"
@@ -75,6 +76,12 @@ struct SectionParameters {
 double estimate_segment_length(const BedParameters& bed, std::uint64_t seed = 1,
                                unsigned threads = 0);
 
+// Which trigger height builds the section.
+enum class SectionTrigger {
+  Reachable,  // the highest top any sphere can have: no contact is missed
+  Paper,      // the paper's 3 sigma_y: the grain may already be in contact
+};
+
 // The paper's trigger: a section is built when the grain's lowest point
 // enters y <= 3 sigma_y (= d_mean with eq. 1). Sphere tops reach above it
 // (y_b + r_b > d_mean for 8 % of the spheres at sigma_r = 0.3), so a grain
@@ -122,12 +129,9 @@ class Section {
   double anchor_x_;
   Interval start_segment_;
   double max_radius_;
-  std::optional<BedGenerator> generator_;  // Kharlamov's bed
-  // The lattice: its origin, the stream key and the next sphere's index.
-  double lattice_origin_ = 0.0;
-  std::uint64_t seed_ = 0;
-  std::uint64_t lattice_key_ = 0;
-  std::int64_t next_index_ = 0;
+  // Where the spheres come from: Kharlamov's generator (eqs. 1, 2) or
+  // Sekine & Kikkawa's lattice row.
+  std::variant<BedGenerator, LatticeRow> source_;
   Sphere next_sphere();
   std::vector<Sphere> spheres_;
   double first_x_ = 0.0;  // centre of the first sphere ever built

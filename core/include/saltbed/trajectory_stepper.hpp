@@ -17,8 +17,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <variant>
 
 #include "saltbed/basset.hpp"
+#include "saltbed/bed_interaction.hpp"
 #include "saltbed/flight_integrator.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/saltation.hpp"
@@ -65,35 +67,48 @@ class TrajectoryStepper {
   const FlightState& state() const { return state_; }
   // The hop in progress (its record so far: start, steps, apex).
   const HopRecord& hop() const { return hop_; }
-  const std::optional<Section>& section() const { return section_; }
-  std::uint64_t sections_built() const { return sections_built_; }
+  // The section under the grain (sphere beds), or none.
+  const Section* section() const { return bed_->section(); }
+  std::uint64_t sections_built() const { return bed_->sections_built(); }
 
   // Exact equality of the whole changing state (bitwise on doubles).
   bool same_state(const TrajectoryStepper& other) const;
 
  private:
-  StepEvent finish(HopOutcome outcome, std::string message, SaltationObserver& observer);
+  // The phases of advance(), in order.
+  // The hop's own bounds (numerics.max_steps_per_hop, max_hop_duration).
+  std::optional<HopEnd> exceeded_hop_bounds() const;
+  // One integrator step from the committed state, or the end of the hop.
+  std::variant<FlightStep, HopEnd> integrate_step();
+  // The end of the hop when the step left the model's range (not finite,
+  // too fast, through the bed).
+  std::optional<HopEnd> left_model_range(const FlightStep& raw) const;
+  // Raises the hop's apex by the step's highest point (at *top_time);
+  // the end of the hop when it rose out of the model's flow.
+  std::optional<HopEnd> track_apex(const StepPath& step, double* top_time);
+  // A step that ends in an impact at contact_time counts only up to it.
+  void cut_apex_at(const StepPath& step, double apex_before_step, double top_time,
+                   double contact_time);
+  // The grain flew the whole step: its end becomes the committed state.
+  void commit_flight(const FlightStep& raw);
+
+  HopContext hop_context(const SaltationObserver& observer) const;
+  StepEvent finish(HopEnd end, SaltationObserver& observer);
   void start_hop(std::uint64_t number);
-  // The hop ends in `collision` with the grain at `touching`: records it,
-  // and starts the next hop or ends the trajectory.
-  StepEvent complete_impact(CollisionRecord collision, const Eigen::Vector2d& touching,
-                            double penetration, SaltationObserver& observer);
-  // Level models (bed_model.hpp): the collision of a grain whose lowest
-  // point reaches the impact level at time t in state `before`.
-  CollisionRecord level_collision(double t, const GrainState& before) const;
+  // The hop ends in `impact`: records it, and starts the next hop or ends
+  // the trajectory.
+  StepEvent complete_impact(FoundImpact impact, SaltationObserver& observer);
 
   const SaltationSetup* setup_;
   const FlightModel* model_;
   std::uint64_t index_;
   std::unique_ptr<FlightIntegrator> integrator_;
   std::unique_ptr<BassetHistory> history_;
+  std::unique_ptr<BedInteraction> bed_;
 
   double t_ = 0.0;
   FlightState state_;
   FlightRate rate_;
-  std::optional<Section> section_;
-  std::optional<StepPath> last_step_;
-  std::uint64_t sections_built_ = 0;
   std::uint64_t short_hops_ = 0;
   HopRecord hop_;
   TrajectoryResult result_;

@@ -1,0 +1,58 @@
+#include "saltbed/nino_garcia.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bed_families.hpp"
+#include "level_bed.hpp"
+
+namespace saltbed {
+
+LevelContact nino_garcia_contact(double theta, double zeta, double contact_distance,
+                                 double spacing) {
+  // A path passing the bed centre at signed distance b crosses the centre's
+  // vertical at height h = b / cos theta. It touches the particle for
+  // b <= R and clears the upstream neighbour (centre at -spacing on the
+  // same level) for b >= R - spacing sin theta. h uniform on its range
+  // (Nino & Garcia's random point) is b uniform on
+  // [max(-R, R - spacing sin theta), R].
+  const double R = contact_distance;
+  const double b_low = std::max(-R, R - spacing * std::sin(theta));
+  return straight_path_contact(theta, b_low + zeta * (R - b_low), R);
+}
+
+namespace bed {
+
+namespace {
+
+// The bed particle has the mean radius; one uniform draw places the point.
+class NinoGarciaBed final : public LevelBed {
+ public:
+  std::unique_ptr<BedInteraction> clone() const override {
+    return std::make_unique<NinoGarciaBed>(*this);
+  }
+
+ protected:
+  CollisionRecord collide(const HopContext& context, double t,
+                          const GrainState& before) const override {
+    const Scene& scene = context.setup.scene();
+    const BedParameters& bed = scene.bed;
+    const double R = context.setup.grain().radius + bed.mean_radius();
+    const double spacing = scene.bed_model.neighbour_spacing_ratio * bed.mean_diameter;
+    return drawn_level_collision(
+        context, t, before, [&](double theta, RandomStream& stream) -> std::optional<DrawnContact> {
+          return DrawnContact{nino_garcia_contact(theta, stream.next_uniform(), R, spacing),
+                              bed.mean_radius()};
+        });
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<BedInteraction> make_nino_garcia_bed(const SaltationSetup& /*setup*/) {
+  return std::make_unique<NinoGarciaBed>();
+}
+
+}  // namespace bed
+
+}  // namespace saltbed
