@@ -91,7 +91,7 @@ void run_accuracy(const AccuracyCommandOptions& options) {
                      "nothing is integrated");
   }
   AccuracyOptions study_options;
-  study_options.settings = study_settings(options.quick);
+  study_options.settings = study_settings(options.quick ? StudySize::Quick : StudySize::Full);
   if (options.quick) {
     study_options.trajectories = 4;
     study_options.hops = 25;

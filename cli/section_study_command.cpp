@@ -111,9 +111,10 @@ void run_study(const StudyOptions& options) {
     study.threads = options.threads;
     const std::vector<Case> cases = {
         {"long_bed", long_bed_contact_statistics(stationary.bed, options.long_bed_spheres, study)},
-        {"stationary", section_contact_statistics(stationary, false, study)},
-        {"paper_start", section_contact_statistics(paper, false, study)},
-        {"paper_start_and_trigger", section_contact_statistics(paper, true, study)}};
+        {"stationary", section_contact_statistics(stationary, SectionTrigger::Reachable, study)},
+        {"paper_start", section_contact_statistics(paper, SectionTrigger::Reachable, study)},
+        {"paper_start_and_trigger",
+         section_contact_statistics(paper, SectionTrigger::Paper, study)}};
     std::printf("descent %.2f rad          contact height (d)    alpha (rad)          "
                 "bed radius (d)      overlap at trigger\n", angle);
     for (const Case& c : cases) {

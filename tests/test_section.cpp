@@ -155,7 +155,8 @@ TEST(SectionContacts, StationarySectionsAreALongBedSeenFromTheGrain) {
     study.descent_angle = angle;
     study.threads = 2;
     const SectionParameters parameters = paper_bed(SectionStart::Stationary);
-    const ContactStatistics local = section_contact_statistics(parameters, false, study);
+    const ContactStatistics local =
+        section_contact_statistics(parameters, SectionTrigger::Reachable, study);
     const ContactStatistics reference = long_bed_contact_statistics(parameters.bed, 40000, study);
     SCOPED_TRACE("descent angle " + std::to_string(angle));
     ASSERT_EQ(local.paths, study.paths) << "every descent must end in a contact";
@@ -172,7 +173,7 @@ TEST(SectionContacts, ThePaperTriggerStartsSomeSectionsUnderAGrainInContact) {
   study.paths = 8000;
   study.threads = 2;
   const ContactStatistics paper =
-      section_contact_statistics(paper_bed(SectionStart::Paper), true, study);
+      section_contact_statistics(paper_bed(SectionStart::Paper), SectionTrigger::Paper, study);
   // Measured 8.8 % at sigma_r = 0.3 (4 10^4 paths).
   const double share =
       static_cast<double>(paper.overlaps_at_trigger) / static_cast<double>(paper.paths);

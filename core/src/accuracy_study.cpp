@@ -137,7 +137,8 @@ std::string NumericsSetting::label() const {
   return text;
 }
 
-std::vector<NumericsSetting> study_settings(bool quick) {
+std::vector<NumericsSetting> study_settings(StudySize size) {
+  const bool quick = size == StudySize::Quick;
   const std::vector<double> steps = quick ? std::vector<double>{1e-3, 1e-4, 1e-5}
                                           : std::vector<double>{1e-3, 3e-4, 1e-4, 3e-5, 1e-5};
   const std::vector<double> tolerances =

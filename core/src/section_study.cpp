@@ -122,10 +122,12 @@ Eigen::Vector2d descent_velocity(const ContactStudy& study) {
 }  // namespace
 
 ContactStatistics section_contact_statistics(const SectionParameters& parameters,
-                                             bool paper_trigger, const ContactStudy& study) {
+                                             SectionTrigger trigger_kind,
+                                             const ContactStudy& study) {
   std::vector<ContactStatistics> parts(kBatches);
   const BedParameters& bed = parameters.bed;
-  const double trigger = paper_trigger ? paper_trigger_height(bed) : reachable_top_height(bed);
+  const double trigger = trigger_kind == SectionTrigger::Paper ? paper_trigger_height(bed)
+                                                               : reachable_top_height(bed);
   const Eigen::Vector2d velocity = descent_velocity(study);
   parallel_for(kBatches, study.threads, [&](std::size_t batch) {
     const std::uint64_t n = batch_size(study.paths, batch);

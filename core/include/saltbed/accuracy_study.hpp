@@ -38,16 +38,19 @@ struct NumericsSetting {
   std::string label() const;  // "dormand_prince tol 1e-06 located"
 };
 
+// How many settings a sweep takes: the full study, or a quick one for CI.
+enum class StudySize { Full, Quick };
+
 // The sweeps: every integrator and contact mode; steps from 1 ms to 10 us,
-// tolerances from 1e-3 to 1e-9 (fewer with quick).
-std::vector<NumericsSetting> study_settings(bool quick);
+// tolerances from 1e-3 to 1e-9 (fewer with StudySize::Quick).
+std::vector<NumericsSetting> study_settings(StudySize size);
 
 struct AccuracyOptions {
   std::uint64_t trajectories = 10;  // reference trajectories (count)
   std::uint64_t hops = 100;         // hops compared per trajectory (count)
   int repeats = 3;                  // timed repeats per setting (median)
   std::uint64_t confirm_hops = 50;  // hops the second method confirms
-  std::vector<NumericsSetting> settings = study_settings(false);
+  std::vector<NumericsSetting> settings = study_settings(StudySize::Full);
 };
 
 struct ErrorSummary {

@@ -57,7 +57,7 @@ struct ContactStudy {
 
 // Paths through local sections (trigger as given).
 ContactStatistics section_contact_statistics(const SectionParameters& parameters,
-                                             bool paper_trigger, const ContactStudy& study);
+                                             SectionTrigger trigger, const ContactStudy& study);
 
 // The same paths over long pre-built beds, starting at random points.
 ContactStatistics long_bed_contact_statistics(const BedParameters& bed,
