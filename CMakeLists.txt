@@ -29,6 +29,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 include(cmake/SaltbedCompileOptions.cmake)
 
 add_subdirectory(core)
+# The outputs' module, for the programs that write runs.
+if(SALTBED_BUILD_CLI OR SALTBED_BUILD_VIEWER)
+  add_subdirectory(core/io)
+endif()
 
 if(SALTBED_BUILD_RENDER)
   add_subdirectory(render)

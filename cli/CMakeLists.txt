@@ -3,14 +3,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# The rows of hops.csv and collisions.csv and atomic output files, shared
-# with the explorer's CSV export.
-add_library(saltbed_run_rows STATIC output_file.cpp run_rows.cpp)
-add_library(saltbed::run_rows ALIAS saltbed_run_rows)
-target_include_directories(saltbed_run_rows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saltbed_run_rows PUBLIC saltbed::core nlohmann_json::nlohmann_json
-                      PRIVATE saltbed::compile_options)
-
 add_executable(saltbed
   main.cpp
   bed_command.cpp
@@ -21,7 +13,7 @@ add_executable(saltbed
   section_command.cpp
   section_study_command.cpp
   table1_command.cpp)
-target_link_libraries(saltbed PRIVATE saltbed::core saltbed::run_rows saltbed::compile_options
+target_link_libraries(saltbed PRIVATE saltbed::core saltbed::io saltbed::compile_options
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The commands that draw (figures, accuracy, compare) exist when the render
 # module is built.

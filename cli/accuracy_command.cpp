@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/accuracy_study.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
@@ -44,7 +44,7 @@ void progress(std::size_t done, std::size_t total) {
 }
 
 void write_accuracy_csv(const fs::path& file, const AccuracyStudy& study) {
-  OutputFile out(file.string());
+  io::OutputFile out(file.string());
   std::ostream& o = out.stream();
   o << "integrator,contact,parameter,hops,failed,length_median,length_p95,length_max,"
        "apex_median,apex_p95,alpha_median,alpha_p95,speed_median,speed_p95,"
@@ -54,29 +54,29 @@ void write_accuracy_csv(const fs::path& file, const AccuracyStudy& study) {
     const auto first = label.find(' ');
     const auto last = label.rfind(' ');
     o << label.substr(0, first) << ',' << label.substr(last + 1) << ','
-      << format_number(r.setting.parameter) << ',' << r.hops << ',' << r.failed << ','
-      << format_number(r.length.median) << ',' << format_number(r.length.p95) << ','
-      << format_number(r.length.max) << ',' << format_number(r.apex.median) << ','
-      << format_number(r.apex.p95) << ',' << format_number(r.alpha.median) << ','
-      << format_number(r.alpha.p95) << ',' << format_number(r.speed.median) << ','
-      << format_number(r.speed.p95) << ',' << format_number(r.wrong_contact_share) << ','
-      << format_number(r.seconds_per_hop) << ',' << format_number(r.evaluations_per_hop) << '\n';
+      << io::format_number(r.setting.parameter) << ',' << r.hops << ',' << r.failed << ','
+      << io::format_number(r.length.median) << ',' << io::format_number(r.length.p95) << ','
+      << io::format_number(r.length.max) << ',' << io::format_number(r.apex.median) << ','
+      << io::format_number(r.apex.p95) << ',' << io::format_number(r.alpha.median) << ','
+      << io::format_number(r.alpha.p95) << ',' << io::format_number(r.speed.median) << ','
+      << io::format_number(r.speed.p95) << ',' << io::format_number(r.wrong_contact_share) << ','
+      << io::format_number(r.seconds_per_hop) << ',' << io::format_number(r.evaluations_per_hop) << '\n';
   };
   for (const AccuracyRow& r : study.rows) row(r);
   out.commit();
 }
 
 void write_effects_csv(const fs::path& file, const std::vector<EffectRow>& rows) {
-  OutputFile out(file.string());
+  io::OutputFile out(file.string());
   std::ostream& o = out.stream();
   o << "effect,on_in_scene,seconds_per_hop,base_seconds_per_hop,evaluations_per_hop,"
        "length_shift_se,apex_shift_se,alpha_shift_se,mean_length,hops\n";
   for (const EffectRow& r : rows) {
     o << r.effect << ',' << (r.on_in_scene ? "true" : "false") << ','
-      << format_number(r.seconds_per_hop) << ',' << format_number(r.base_seconds_per_hop) << ','
-      << format_number(r.evaluations_per_hop) << ',' << format_number(r.length_shift) << ','
-      << format_number(r.apex_shift) << ',' << format_number(r.alpha_shift) << ','
-      << format_number(r.mean_length) << ',' << r.hops << '\n';
+      << io::format_number(r.seconds_per_hop) << ',' << io::format_number(r.base_seconds_per_hop) << ','
+      << io::format_number(r.evaluations_per_hop) << ',' << io::format_number(r.length_shift) << ','
+      << io::format_number(r.apex_shift) << ',' << io::format_number(r.alpha_shift) << ','
+      << io::format_number(r.mean_length) << ',' << r.hops << '\n';
   }
   out.commit();
 }
@@ -149,7 +149,7 @@ void run_accuracy(const AccuracyCommandOptions& options) {
                                     : nlohmann::json(study.rows[static_cast<std::size_t>(best)]
                                                          .setting.label());
   summary["seconds"] = seconds;
-  OutputFile json((out / "summary.json").string());
+  io::OutputFile json((out / "summary.json").string());
   json.stream() << summary.dump(2) << '\n';
   json.commit();
 

@@ -6,7 +6,7 @@
 
 #include "bed_json.hpp"
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/bed_generator.hpp"
 #include "saltbed/error.hpp"
 
@@ -32,7 +32,7 @@ void write_bed(const BedOptions& options) {
   parameters.mean_diameter = options.mean_diameter;
   BedGenerator generator(parameters, RandomStream(options.seed, StreamPurpose::BedDraws, 0, 0));
 
-  OutputFile output(options.out);
+  io::OutputFile output(options.out);
   std::ostream& out = output.stream();
   const bool json = options.format == "json";
   if (json) {
@@ -47,10 +47,10 @@ void write_bed(const BedOptions& options) {
   for (std::uint64_t i = 0; i < options.particles; ++i) {
     const Sphere s = generator.next();
     if (json) {
-      out << (i == 0 ? "" : ",") << "{\"x\":" << format_number(s.x)
-          << ",\"y\":" << format_number(s.y) << ",\"r\":" << format_number(s.r) << '}';
+      out << (i == 0 ? "" : ",") << "{\"x\":" << io::format_number(s.x)
+          << ",\"y\":" << io::format_number(s.y) << ",\"r\":" << io::format_number(s.r) << '}';
     } else {
-      out << format_number(s.x) << ',' << format_number(s.y) << ',' << format_number(s.r) << '\n';
+      out << io::format_number(s.x) << ',' << io::format_number(s.y) << ',' << io::format_number(s.r) << '\n';
     }
   }
   if (json) out << "],\"statistics\":" << to_json(generator.statistics()).dump() << "}\n";

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/bed_model.hpp"
@@ -69,7 +69,7 @@ double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
 // Empty for a value that does not exist (NaN), else the exact number.
 std::string csv_number(double value) {
-  return std::isfinite(value) ? format_number(value) : std::string();
+  return std::isfinite(value) ? io::format_number(value) : std::string();
 }
 
 // "mean ± se" with the decimals the standard error allows (two significant
@@ -97,7 +97,7 @@ std::string fixed(double value, int decimals) {
 }
 
 void write_compare_csv(const fs::path& file, const std::vector<ModelRow>& rows) {
-  OutputFile out(file.string());
+  io::OutputFile out(file.string());
   std::ostream& o = out.stream();
   o << "model,citation,hops,length_mean,length_se,length_sd,apex_mean,apex_se,apex_sd,"
        "duration_mean,velocity_mean,alpha_mean_deg,alpha_se_deg,alpha_sd_deg,impacts,"
@@ -218,7 +218,7 @@ void run_compare(const CompareOptions& options) {
   write_compare_csv(out / "compare.csv", rows);
   const std::string table = compare_table(rows);
   {
-    OutputFile md((out / "compare.md").string());
+    io::OutputFile md((out / "compare.md").string());
     md.stream() << "# " << base.name << ": the bed models compared\n\n"
                 << "`saltbed compare` on scene `" << base.name << "`: "
                 << base.run.trajectories << " trajectories of " << base.run.hops

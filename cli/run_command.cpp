@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/error.hpp"
@@ -115,7 +115,7 @@ void merge(const MergeOptions& options) {
   double seconds = 0.0;
   for (const Part* part : by_index) seconds += part->manifest["seconds"].get<double>();
   for (const std::string& file : stage_files(scene.run.stage)) {
-    OutputFile joined((out / file).string());
+    io::OutputFile joined((out / file).string());
     joined.stream() << stage_header(file) << '\n';
     for (const Part* part : by_index) {
       std::ifstream in(part->dir / file, std::ios::binary);

@@ -12,8 +12,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "output_file.hpp"
-#include "run_rows.hpp"
+#include "saltbed/io/output_file.hpp"
+#include "saltbed/io/run_rows.hpp"
 #include "saltbed/bed_generator.hpp"
 #include "saltbed/collision.hpp"
 #include "saltbed/error.hpp"
@@ -38,9 +38,11 @@ class FileObserver final : public SaltationObserver {
       : hops_(hops, std::ios::binary), collisions_(collisions, std::ios::binary), done_(done) {
     if (!hops_ || !collisions_) throw std::runtime_error("cannot write " + hops.string());
   }
-  void on_impact(const ImpactRecord& impact) override { write_collision_row(collisions_, impact); }
+  void on_impact(const ImpactRecord& impact) override {
+    io::write_collision_row(collisions_, impact);
+  }
   void on_hop(const HopRecord& hop) override {
-    write_hop_row(hops_, hop);
+    io::write_hop_row(hops_, hop);
     done_.fetch_add(1, std::memory_order_relaxed);
   }
   void close() {
@@ -102,7 +104,7 @@ void run_unit(const Scene& scene, const SaltationSetup* setup, std::uint64_t k,
       if (!record) throw LimitError("collision stage: trajectory " + std::to_string(k) +
                                     " reached no bed sphere");
       std::ofstream out(stem + ".collisions.csv", std::ios::binary);
-      write_collision_row(out, ImpactRecord{k, 0, *record, record->overlap_at_trigger});
+      io::write_collision_row(out, ImpactRecord{k, 0, *record, record->overlap_at_trigger});
       if (!out) throw std::runtime_error("writing " + stem + ".collisions.csv failed");
       done.fetch_add(1, std::memory_order_relaxed);
       return;
@@ -111,7 +113,7 @@ void run_unit(const Scene& scene, const SaltationSetup* setup, std::uint64_t k,
       BedGenerator generator(scene.bed, RandomStream(scene.seed, StreamPurpose::BedDraws, k, 0));
       for (std::uint64_t i = 0; i < scene.run.hops; ++i) generator.next();
       std::ofstream out(stem + ".beds.csv", std::ios::binary);
-      write_bed_row(out, k, generator.statistics(), scene.bed.mean_diameter);
+      io::write_bed_row(out, k, generator.statistics(), scene.bed.mean_diameter);
       if (!out) throw std::runtime_error("writing " + stem + ".beds.csv failed");
       done.fetch_add(1, std::memory_order_relaxed);
       return;
@@ -182,9 +184,9 @@ std::vector<std::string> stage_files(RunStage stage) {
 }
 
 std::string stage_header(const std::string& file) {
-  if (file == "hops.csv") return kHopsHeader;
-  if (file == "collisions.csv") return kCollisionsHeader;
-  return kBedsHeader;
+  if (file == "hops.csv") return io::kHopsHeader;
+  if (file == "collisions.csv") return io::kCollisionsHeader;
+  return io::kBedsHeader;
 }
 
 // Only the stages the scene calls for are set up (a bed study builds no
@@ -196,14 +198,14 @@ nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std:
                             {"scene_toml", scene_to_toml(scene)},
                             {"trajectories", {{"first", first}, {"count", count}}}};
   if (scene.run.stage == RunStage::Bed) {
-    summary["statistics"] = summarize_beds(out / "beds.csv");
+    summary["statistics"] = io::summarize_beds(out / "beds.csv");
     return summary;
   }
   std::optional<SaltationSetup> own_setup;
   if (!setup) setup = &own_setup.emplace(scene);
   summary["segment_length"] = setup->section().segment_length;
   if (scene.run.stage == RunStage::Collision) {
-    summary["statistics"] = {{"impacts", summarize_collisions(out / "collisions.csv")}};
+    summary["statistics"] = {{"impacts", io::summarize_collisions(out / "collisions.csv")}};
     return summary;
   }
   const FlightModel model(scene);
@@ -211,14 +213,14 @@ nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std:
   summary["shear_velocity"] = model.shear_velocity();
   summary["settling_velocity"] = model.settling_velocity();
   nlohmann::json statistics =
-      summarize_hops(out / "hops.csv", scene.particle.diameter, model.shear_velocity());
-  statistics["impacts"] = summarize_collisions(out / "collisions.csv");
+      io::summarize_hops(out / "hops.csv", scene.particle.diameter, model.shear_velocity());
+  statistics["impacts"] = io::summarize_collisions(out / "collisions.csv");
   summary["statistics"] = statistics;
   return summary;
 }
 
 void write_json(const fs::path& file, const nlohmann::json& json) {
-  OutputFile output(file.string());
+  io::OutputFile output(file.string());
   output.stream() << json.dump(2) << '\n';
   output.commit();
 }
@@ -285,7 +287,7 @@ SceneRunResult run_scene(const Scene& scene, const fs::path& out, const SceneRun
 
   // Join the trajectories in order into the final files, atomically.
   for (const std::string& file : stage_files(scene.run.stage)) {
-    OutputFile joined((out / file).string());
+    io::OutputFile joined((out / file).string());
     joined.stream() << stage_header(file) << '\n';
     for (std::uint64_t k = first; k < last; ++k) {
       append_and_remove(joined.stream(), partial / (std::to_string(k) + "." + file));

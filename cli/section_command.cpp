@@ -11,7 +11,7 @@
 
 #include "bed_json.hpp"
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/collision.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/section.hpp"
@@ -70,7 +70,7 @@ void run_section(const SectionOptions& options) {
   const double t_limit = options.vy < 0.0 ? (options.y - lowest) / -options.vy
                                           : kLevelPathDiameters * d / velocity.norm();
 
-  OutputFile output(options.out);
+  io::OutputFile output(options.out);
   std::ostream& out = output.stream();
   const bool json = options.format == "json";
   nlohmann::json sections = nlohmann::json::array();
@@ -81,7 +81,7 @@ void run_section(const SectionOptions& options) {
                         search);
     if (!found) {
       throw InputError("section: the grain never descends to the trigger height (" +
-                       format_number(search.trigger == SectionTrigger::Paper
+                       io::format_number(search.trigger == SectionTrigger::Paper
                                          ? paper_trigger_height(parameters.bed)
                                          : reachable_top_height(parameters.bed)) +
                        " for its lowest point), so no section is built");
@@ -112,8 +112,8 @@ void run_section(const SectionOptions& options) {
     } else {
       for (std::size_t i = 0; i < spheres.size(); ++i) {
         const bool hit = found->contact && found->contact->sphere == i;
-        out << k << ',' << i << ',' << format_number(spheres[i].x) << ','
-            << format_number(spheres[i].y) << ',' << format_number(spheres[i].r) << ','
+        out << k << ',' << i << ',' << io::format_number(spheres[i].x) << ','
+            << io::format_number(spheres[i].y) << ',' << io::format_number(spheres[i].r) << ','
             << (hit ? 1 : 0) << '\n';
       }
     }

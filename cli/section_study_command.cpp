@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/section_study.hpp"
 
@@ -41,16 +41,16 @@ struct Case {
 
 void write_density(const std::filesystem::path& file, double l, const DensityProfile& long_bed,
                    const DensityProfile& stationary, const DensityProfile& paper) {
-  OutputFile output(file.string());
+  io::OutputFile output(file.string());
   std::ostream& out = output.stream();
   out << "x_over_d,long_bed,long_bed_se,stationary,stationary_se,paper,paper_se\n";
   for (std::size_t b = 0; b < long_bed.x.size(); ++b) {
-    out << format_number(long_bed.x[b]) << ',' << format_number(long_bed.density[b] * l) << ','
-        << format_number(long_bed.standard_error[b] * l) << ','
-        << format_number(stationary.density[b] * l) << ','
-        << format_number(stationary.standard_error[b] * l) << ','
-        << format_number(paper.density[b] * l) << ','
-        << format_number(paper.standard_error[b] * l) << '\n';
+    out << io::format_number(long_bed.x[b]) << ',' << io::format_number(long_bed.density[b] * l) << ','
+        << io::format_number(long_bed.standard_error[b] * l) << ','
+        << io::format_number(stationary.density[b] * l) << ','
+        << io::format_number(stationary.standard_error[b] * l) << ','
+        << io::format_number(paper.density[b] * l) << ','
+        << io::format_number(paper.standard_error[b] * l) << '\n';
   }
   output.commit();
 }
@@ -83,7 +83,7 @@ void run_study(const StudyOptions& options) {
   write_density(std::filesystem::path(options.out) / "section_density.csv", l, long_bed,
                 stationary_profile, paper_profile);
 
-  OutputFile contacts((std::filesystem::path(options.out) / "section_contacts.csv").string());
+  io::OutputFile contacts((std::filesystem::path(options.out) / "section_contacts.csv").string());
   contacts.stream() << "descent_angle,case,paths,contact_height,contact_height_se,alpha,alpha_se,"
                        "alpha_sd,bed_radius,bed_radius_se,overlap_share\n";
   std::printf("sigma_r = %.2f, l = %.4f d, %llu sections, %llu paths per case\n", options.sigma_r,
@@ -125,15 +125,15 @@ void run_study(const StudyOptions& options) {
                   c.stats.contact_height.standard_error(), c.stats.alpha.mean(),
                   c.stats.alpha.standard_error(), c.stats.bed_radius.mean(),
                   c.stats.bed_radius.standard_error(), 100.0 * share);
-      contacts.stream() << format_number(angle) << ',' << c.name << ',' << c.stats.paths << ','
-                        << format_number(c.stats.contact_height.mean()) << ','
-                        << format_number(c.stats.contact_height.standard_error()) << ','
-                        << format_number(c.stats.alpha.mean()) << ','
-                        << format_number(c.stats.alpha.standard_error()) << ','
-                        << format_number(c.stats.alpha.stddev()) << ','
-                        << format_number(c.stats.bed_radius.mean()) << ','
-                        << format_number(c.stats.bed_radius.standard_error()) << ','
-                        << format_number(share) << '\n';
+      contacts.stream() << io::format_number(angle) << ',' << c.name << ',' << c.stats.paths << ','
+                        << io::format_number(c.stats.contact_height.mean()) << ','
+                        << io::format_number(c.stats.contact_height.standard_error()) << ','
+                        << io::format_number(c.stats.alpha.mean()) << ','
+                        << io::format_number(c.stats.alpha.standard_error()) << ','
+                        << io::format_number(c.stats.alpha.stddev()) << ','
+                        << io::format_number(c.stats.bed_radius.mean()) << ','
+                        << io::format_number(c.stats.bed_radius.standard_error()) << ','
+                        << io::format_number(share) << '\n';
     }
   }
   contacts.commit();

@@ -10,7 +10,7 @@
 
 #include "bed_json.hpp"
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/table1.hpp"
 
 namespace saltbed::cli {
@@ -63,9 +63,9 @@ void write_text(std::ostream& out, const std::vector<Table1Row>& rows,
 void write_csv(std::ostream& out, const std::vector<Table1Row>& rows) {
   out << "sigma_r,l_over_d,stderr,paper\n";
   for (const Table1Row& row : rows) {
-    out << format_number(row.sigma_r) << ',' << format_number(row.l_over_d) << ','
-        << format_number(row.standard_error) << ','
-        << (row.paper ? format_number(*row.paper) : "") << '\n';
+    out << io::format_number(row.sigma_r) << ',' << io::format_number(row.l_over_d) << ','
+        << io::format_number(row.standard_error) << ','
+        << (row.paper ? io::format_number(*row.paper) : "") << '\n';
   }
 }
 
@@ -106,7 +106,7 @@ void run_table1(Table1CommandOptions& options) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  OutputFile output(options.out);
+  io::OutputFile output(options.out);
   if (options.format == "json") {
     write_json(output.stream(), rows, options.table);
   } else if (options.format == "csv") {

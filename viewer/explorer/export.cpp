@@ -1,7 +1,7 @@
 #include "explorer/export.hpp"
 
-#include "output_file.hpp"
-#include "run_rows.hpp"
+#include "saltbed/io/output_file.hpp"
+#include "saltbed/io/run_rows.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/cairo_canvas.hpp"
 
@@ -26,15 +26,15 @@ void export_view(const std::filesystem::path& path, double width, double height,
 
 void export_history(const std::filesystem::path& directory, const Session& session) {
   std::filesystem::create_directories(directory);
-  cli::OutputFile hops((directory / "hops.csv").string());
-  hops.stream() << cli::kHopsHeader << '\n';
+  io::OutputFile hops((directory / "hops.csv").string());
+  hops.stream() << io::kHopsHeader << '\n';
   for (const HopTrack& hop : session.history().hops) {
-    if (hop.ended) cli::write_hop_row(hops.stream(), hop.record);
+    if (hop.ended) io::write_hop_row(hops.stream(), hop.record);
   }
-  cli::OutputFile collisions((directory / "collisions.csv").string());
-  collisions.stream() << cli::kCollisionsHeader << '\n';
+  io::OutputFile collisions((directory / "collisions.csv").string());
+  collisions.stream() << io::kCollisionsHeader << '\n';
   for (const ImpactTrack& impact : session.history().impacts) {
-    cli::write_collision_row(collisions.stream(), impact.record);
+    io::write_collision_row(collisions.stream(), impact.record);
   }
   hops.commit();
   collisions.commit();

@@ -10,7 +10,7 @@
 #include <ostream>
 #include <string>
 
-namespace saltbed::cli {
+namespace saltbed::io {
 
 class OutputFile {
  public:
@@ -36,4 +36,4 @@ class OutputFile {
 // Shortest decimal that reads back to the same double (std::to_chars).
 std::string format_number(double value);
 
-}  // namespace saltbed::cli
+}  // namespace saltbed::io

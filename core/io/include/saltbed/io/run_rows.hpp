@@ -15,7 +15,7 @@
 #include "saltbed/bed_statistics.hpp"
 #include "saltbed/saltation.hpp"
 
-namespace saltbed::cli {
+namespace saltbed::io {
 
 // Column headers.
 extern const char* const kHopsHeader;
@@ -37,4 +37,4 @@ void write_bed_row(std::ostream& out, std::uint64_t bed, const BedStatistics& st
                    double mean_diameter);
 nlohmann::json summarize_beds(const std::filesystem::path& beds_csv);
 
-}  // namespace saltbed::cli
+}  // namespace saltbed::io

@@ -1,4 +1,4 @@
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 
 #include "saltbed/number_text.hpp"
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace saltbed::cli {
+namespace saltbed::io {
 
 OutputFile::OutputFile(const std::string& path) : out_(&std::cout) {
   if (path.empty() || path == "-") return;
@@ -53,4 +53,4 @@ std::string format_number(double value) {
   return shortest_text(value);
 }
 
-}  // namespace saltbed::cli
+}  // namespace saltbed::io

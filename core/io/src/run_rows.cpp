@@ -1,4 +1,4 @@
-#include "run_rows.hpp"
+#include "saltbed/io/run_rows.hpp"
 
 #include <array>
 #include <charconv>
@@ -9,12 +9,12 @@
 #include <string_view>
 #include <vector>
 
-#include "output_file.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/angle_histogram.hpp"
 #include "saltbed/clustered_mean.hpp"
 #include "saltbed/running_stats.hpp"
 
-namespace saltbed::cli {
+namespace saltbed::io {
 
 const char* const kHopsHeader =
     "trajectory,hop,x_start,x_end,length,apex_y,duration,mean_velocity,outcome,steps,evaluations";
@@ -254,4 +254,4 @@ nlohmann::json summarize_beds(const std::filesystem::path& beds_csv) {
           {"withdrawn", withdrawn}};
 }
 
-}  // namespace saltbed::cli
+}  // namespace saltbed::io
