@@ -7,6 +7,7 @@
 #include <atomic>
 #include <string>
 
+#include "saltbed/ensemble.hpp"
 #include "saltbed/impulse_law.hpp"
 #include "saltbed/parallel.hpp"
 #include "saltbed/saltation.hpp"
@@ -90,12 +91,12 @@ void BM_Ensemble(benchmark::State& state) {
   std::uint64_t batch = 0;
   std::atomic<std::uint64_t> hops{0};
   for (auto _ : state) {
-    saltbed::parallel_for(16, 0, [&](std::size_t k) {
-      const saltbed::FlightModel model(scene);
-      saltbed::SaltationObserver observer;
-      hops += saltbed::simulate_trajectory(setup, model, 16 * batch + k, observer).hops;
-    });
-    ++batch;
+    saltbed::EnsembleOptions options;
+    options.first = 16 * batch++;
+    options.count = 16;
+    hops += saltbed::run_ensemble(setup, options, [](std::uint64_t) {
+              return std::make_unique<saltbed::SaltationObserver>();
+            }).summary.hops;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(hops.load()));
 }

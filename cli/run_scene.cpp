@@ -16,6 +16,7 @@
 #include "saltbed/io/run_rows.hpp"
 #include "saltbed/bed_generator.hpp"
 #include "saltbed/collision.hpp"
+#include "saltbed/ensemble.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/parallel.hpp"
@@ -45,7 +46,7 @@ class FileObserver final : public SaltationObserver {
     io::write_hop_row(hops_, hop);
     done_.fetch_add(1, std::memory_order_relaxed);
   }
-  void close() {
+  void on_trajectory_end(std::uint64_t /*trajectory*/, const TrajectoryResult& /*result*/) override {
     hops_.close();
     collisions_.close();
     if (!hops_ || !collisions_) throw std::runtime_error("writing trajectory rows failed");
@@ -79,19 +80,30 @@ std::string stage_name(RunStage stage) {
   return "unknown";
 }
 
-// One trajectory (or bed) of the scene's stage, written to its own files in
-// `partial`.
+// The saltation stage: trajectories [first, last) as an ensemble, each
+// written to its own files in `partial`.
+void run_trajectories(const SaltationSetup& setup, std::uint64_t first, std::uint64_t last,
+                      unsigned threads, const fs::path& partial,
+                      std::atomic<std::uint64_t>& done) {
+  EnsembleOptions options;
+  options.first = first;
+  options.count = last - first;
+  options.threads = threads;
+  options.stop = &g_interrupted;
+  run_ensemble(setup, options, [&](std::uint64_t k) {
+    const std::string stem = (partial / std::to_string(k)).string();
+    return std::make_unique<FileObserver>(stem + ".hops.csv", stem + ".collisions.csv", done);
+  });
+}
+
+// One straight descent or one bed of the scene's other stages, written to
+// its own file in `partial`.
 void run_unit(const Scene& scene, const SaltationSetup* setup, std::uint64_t k,
               const fs::path& partial, std::atomic<std::uint64_t>& done) {
   const std::string stem = (partial / std::to_string(k)).string();
   switch (scene.run.stage) {
-    case RunStage::Saltation: {
-      const FlightModel local(scene);  // force-evaluation counters are per thread
-      FileObserver observer(stem + ".hops.csv", stem + ".collisions.csv", done);
-      simulate_trajectory(*setup, local, k, observer);
-      observer.close();
-      return;
-    }
+    case RunStage::Saltation:
+      throw std::logic_error("run_unit: saltation trajectories run as an ensemble");
     case RunStage::Collision: {
       // A straight descent from the start state: nothing is integrated.
       const StartState& start = scene.run.start;
@@ -256,10 +268,14 @@ SceneRunResult run_scene(const Scene& scene, const fs::path& out, const SceneRun
   std::future<void> finished_future = finished.get_future();
   std::thread worker([&] {
     try {
-      parallel_for(last - first, options.threads, [&](std::size_t k) {
-        if (g_interrupted.load()) return;
-        run_unit(scene, setup ? &*setup : nullptr, first + k, partial, done);
-      });
+      if (scene.run.stage == RunStage::Saltation) {
+        run_trajectories(*setup, first, last, options.threads, partial, done);
+      } else {
+        parallel_for(last - first, options.threads, [&](std::size_t k) {
+          if (g_interrupted.load()) return;
+          run_unit(scene, setup ? &*setup : nullptr, first + k, partial, done);
+        });
+      }
     } catch (...) {
       failure = std::current_exception();
     }

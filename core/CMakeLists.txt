@@ -27,6 +27,7 @@ add_library(saltbed_core
   src/collision.cpp
   src/contact.cpp
   src/drag_law.cpp
+  src/ensemble.cpp
   src/flight_integrator.cpp
   src/flight_model.cpp
   src/flight_step.cpp

@@ -14,6 +14,7 @@ add_executable(saltbed_tests
   test_flight_integrator.cpp
   test_flight_step.cpp
   test_drag_law.cpp
+  test_ensemble.cpp
   test_flight_model.cpp
   test_flow_profile.cpp
   test_impulse_law.cpp

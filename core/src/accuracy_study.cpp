@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "saltbed/ensemble.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/trajectory_stepper.hpp"
@@ -268,13 +269,17 @@ class EnsembleObserver final : public SaltationObserver {
   Ensemble& e_;
 };
 
-Ensemble run_ensemble(const Scene& scene, std::uint64_t trajectories) {
+// The effect's ensemble, timed on one thread (its observer fills e in
+// trajectory order).
+Ensemble effect_ensemble(const Scene& scene, std::uint64_t trajectories) {
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
   Ensemble e;
   EnsembleObserver observer(e);
+  EnsembleOptions options;
+  options.count = trajectories;
+  options.threads = 1;
   const auto start = Clock::now();
-  for (std::uint64_t t = 0; t < trajectories; ++t) simulate_trajectory(setup, model, t, observer);
+  run_ensemble(setup, options, observe_all_into(observer));
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (e.hops > 0) {
     e.seconds_per_hop = seconds / static_cast<double>(e.hops);
@@ -294,7 +299,7 @@ std::vector<EffectRow> run_effects_study(const Scene& scene, std::uint64_t traje
                                          std::uint64_t hops) {
   Scene base = scene;
   base.run.hops = hops;
-  const Ensemble reference = run_ensemble(base, trajectories);
+  const Ensemble reference = effect_ensemble(base, trajectories);
   struct Switch {
     const char* name;
     bool Effects::*flag;
@@ -310,7 +315,7 @@ std::vector<EffectRow> run_effects_study(const Scene& scene, std::uint64_t traje
     row.effect = s.name;
     row.on_in_scene = base.effects.*s.flag;
     row.base_seconds_per_hop = reference.seconds_per_hop;
-    const Ensemble e = run_ensemble(switched, trajectories);
+    const Ensemble e = effect_ensemble(switched, trajectories);
     row.seconds_per_hop = e.seconds_per_hop;
     row.evaluations_per_hop = e.evaluations_per_hop;
     row.length_shift = shift(e.length, reference.length);

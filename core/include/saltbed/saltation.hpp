@@ -92,6 +92,8 @@ struct ImpactRecord {
   double penetration = 0.0;
 };
 
+struct TrajectoryResult;
+
 // What a trajectory reports as it goes. Default: nothing.
 class SaltationObserver {
  public:
@@ -101,6 +103,9 @@ class SaltationObserver {
   virtual void on_hop(const HopRecord& /*hop*/) {}
   // Copy the section into every CollisionRecord (for figures and the viewer).
   virtual bool wants_sections() const { return false; }
+  // The trajectory ended (run_ensemble, ensemble.hpp): after its last hop.
+  virtual void on_trajectory_end(std::uint64_t /*trajectory*/,
+                                 const TrajectoryResult& /*result*/) {}
 };
 
 // Everything a trajectory needs that does not change during the run.

@@ -17,8 +17,7 @@
 
 #include "saltbed/angle_histogram.hpp"
 #include "saltbed/clustered_mean.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/parallel.hpp"
+#include "saltbed/ensemble.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
@@ -205,10 +204,12 @@ std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t t
     copy.run.trajectories = trajectories;
     const SaltationSetup setup(copy);
     std::vector<ModelCollector> collectors(trajectories);
-    parallel_for(trajectories, threads, [&](std::size_t k) {
-      const FlightModel model(copy);  // its evaluation counter is per thread
-      simulate_trajectory(setup, model, k, collectors[k]);
-    });
+    std::vector<SaltationObserver*> slots;
+    for (ModelCollector& c : collectors) slots.push_back(&c);
+    EnsembleOptions options;
+    options.count = trajectories;
+    options.threads = threads;
+    run_ensemble(setup, options, observe_into(std::move(slots), 0));
     // Hops of one trajectory are correlated: the errors are those of the
     // mean over independent trajectories (clustered_mean.hpp).
     ClusteredMean length, apex;

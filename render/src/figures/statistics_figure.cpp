@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/ensemble.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/running_stats.hpp"
@@ -148,9 +149,11 @@ void draw_statistics(Canvas& canvas, const FigureContext& context) {
   constexpr std::uint64_t kTrajectories = 40;
   scene.run.hops = 50;
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
   Collector collector;
-  for (std::uint64_t k = 0; k < kTrajectories; ++k) simulate_trajectory(setup, model, k, collector);
+  EnsembleOptions options;
+  options.count = kTrajectories;
+  options.threads = 1;  // one collector, filled in trajectory order
+  run_ensemble(setup, options, observe_all_into(collector));
 
   const double d = scene.particle.diameter;
   Panel length{"hop length  L / D", "L", "", {}, 0.0, 1.0, 24};
