@@ -41,23 +41,24 @@ struct ModelEntry {
   BedModel model;
   std::string_view name;
   std::string_view citation;
-  bool sphere_bed;        // the first family: bed spheres the grain strikes
   bool contact_geometry;  // every impact has a collision angle and a normal
   double (*trigger_height)(const BedModelParameters&, const BedParameters&, SectionStart);
-  std::unique_ptr<BedInteraction> (*make)(const SaltationSetup&);
+  // Level models: the collision at the level; none: a sphere bed (the
+  // first family, whose spheres Section takes from the model).
+  bed::LevelCollision level_collision;
 };
 
 const std::array<ModelEntry, kBedModelCount> kModels{{
-    {BedModel::Kharlamov, "kharlamov", "Kharlamov (the paper)", true, true, &kharlamov_trigger,
-     &bed::make_sphere_bed},
-    {BedModel::SekineKikkawa, "sekine_kikkawa", "Sekine & Kikkawa (1992)", true, true,
-     &lattice_trigger, &bed::make_sphere_bed},
-    {BedModel::NinoGarcia, "nino_garcia", "Nino & Garcia (1994)", false, true, &level_trigger,
-     &bed::make_nino_garcia_bed},
-    {BedModel::Loukertchenko, "loukertchenko", "Loukertchenko et al. (2002)", false, true,
-     &level_trigger, &bed::make_loukertchenko_bed},
-    {BedModel::LeeHsu, "lee_hsu", "Lee & Hsu (1994)", false, false, &level_trigger,
-     &bed::make_lee_hsu_bed},
+    {BedModel::Kharlamov, "kharlamov", "Kharlamov (the paper)", true, &kharlamov_trigger,
+     nullptr},
+    {BedModel::SekineKikkawa, "sekine_kikkawa", "Sekine & Kikkawa (1992)", true,
+     &lattice_trigger, nullptr},
+    {BedModel::NinoGarcia, "nino_garcia", "Nino & Garcia (1994)", true, &level_trigger,
+     &bed::nino_garcia_collision},
+    {BedModel::Loukertchenko, "loukertchenko", "Loukertchenko et al. (2002)", true,
+     &level_trigger, &bed::loukertchenko_collision},
+    {BedModel::LeeHsu, "lee_hsu", "Lee & Hsu (1994)", false, &level_trigger,
+     &bed::lee_hsu_collision},
 }};
 
 constexpr std::array<BedModel, kBedModelCount> kOrder{
@@ -91,7 +92,7 @@ BedModel parse_bed_model(std::string_view name) {
 
 const BedModel* all_bed_models() { return kOrder.data(); }
 
-bool has_bed_spheres(BedModel model) { return entry(model).sphere_bed; }
+bool has_bed_spheres(BedModel model) { return entry(model).level_collision == nullptr; }
 
 bool has_contact_geometry(BedModel model) { return entry(model).contact_geometry; }
 
@@ -109,7 +110,8 @@ double model_trigger_height(const BedModelParameters& parameters, const BedParam
 }
 
 std::unique_ptr<BedInteraction> make_bed_interaction(const SaltationSetup& setup) {
-  return entry(setup.scene().bed_model.model).make(setup);
+  const ModelEntry& e = entry(setup.scene().bed_model.model);
+  return e.level_collision ? bed::make_level_bed(e.level_collision) : bed::make_sphere_bed();
 }
 
 void validate(const BedModelParameters& parameters) {

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <string>
-#include <typeinfo>
+#include <algorithm>
+#include <memory>
 
 #include "saltbed/error.hpp"
 
@@ -16,39 +17,64 @@ double level(const SaltationSetup& setup) {
   return setup.trigger_height() + 0.5 * setup.scene().particle.diameter;
 }
 
+// No bed is built: an impact happens when the grain's lowest point descends
+// to the impact level (bed_model.hpp impact_level), where the model's
+// collision function makes the collision. Level models keep no state.
+class LevelBed final : public BedInteraction {
+ public:
+  explicit LevelBed(LevelCollision collide) : collide_(collide) {}
+
+  std::unique_ptr<BedInteraction> clone() const override {
+    return std::make_unique<LevelBed>(*this);
+  }
+
+  // A rebound that still descends: no bed geometry stops it, so the grain
+  // collides again at once, with a new draw (a hop of zero length; the
+  // short-hop rule of SaltationLimits brings a grain that keeps doing this
+  // to rest).
+  BedVerdict at_hop_start(const HopContext& context, double t,
+                          const FlightState& state) const override {
+    if (!(state.velocity.y() <= 0.0)) return {};
+    const GrainState before{state.position, state.velocity, state.omega};
+    try {
+      return FoundImpact{collide_(context, t, before), state.position, 0.0};
+    } catch (const LimitError& e) {
+      return HopEnd{HopOutcome::StepLimit, e.what(), std::nullopt};
+    }
+  }
+
+  // The first descent of the lowest point through the level on the step.
+  BedVerdict search_step(const HopContext& context, const StepPath& step,
+                         double top_time) override {
+    // After an impact the grain starts at the level, rising: only a later
+    // descent through it is the next impact.
+    const double height = level(context.setup);
+    const double t0 = step.step().t0;
+    double from = t0;
+    if (step.position(t0).y() <= height) from = std::max(from, top_time);
+    const std::optional<double> hit = first_time_at_or_below(step, height, from, step.step().t1);
+    if (!hit || !(step.velocity(*hit).y() < 0.0)) return {};
+    const GrainState before{step.position(*hit), step.velocity(*hit), step.omega(*hit)};
+    try {
+      return FoundImpact{collide_(context, *hit, before), before.position, 0.0};
+    } catch (const LimitError& e) {
+      return HopEnd{HopOutcome::StepLimit, e.what(), *hit};
+    }
+  }
+
+  bool same_state(const BedInteraction& other) const override {
+    const auto* o = dynamic_cast<const LevelBed*>(&other);
+    return o != nullptr && o->collide_ == collide_;
+  }
+
+ private:
+  LevelCollision collide_;
+};
+
 }  // namespace
 
-BedVerdict LevelBed::at_hop_start(const HopContext& context, double t,
-                                  const FlightState& state) const {
-  if (!(state.velocity.y() <= 0.0)) return {};
-  const GrainState before{state.position, state.velocity, state.omega};
-  try {
-    return FoundImpact{collide(context, t, before), state.position, 0.0};
-  } catch (const LimitError& e) {
-    return HopEnd{HopOutcome::StepLimit, e.what(), std::nullopt};
-  }
-}
-
-BedVerdict LevelBed::search_step(const HopContext& context, const StepPath& step,
-                                 double top_time) {
-  // After an impact the grain starts at the level, rising: only a later
-  // descent through it is the next impact.
-  const double height = level(context.setup);
-  const double t0 = step.step().t0;
-  double from = t0;
-  if (step.position(t0).y() <= height) from = std::max(from, top_time);
-  const std::optional<double> hit = first_time_at_or_below(step, height, from, step.step().t1);
-  if (!hit || !(step.velocity(*hit).y() < 0.0)) return {};
-  const GrainState before{step.position(*hit), step.velocity(*hit), step.omega(*hit)};
-  try {
-    return FoundImpact{collide(context, *hit, before), before.position, 0.0};
-  } catch (const LimitError& e) {
-    return HopEnd{HopOutcome::StepLimit, e.what(), *hit};
-  }
-}
-
-bool LevelBed::same_state(const BedInteraction& other) const {
-  return typeid(*this) == typeid(other);
+std::unique_ptr<BedInteraction> make_level_bed(LevelCollision collide) {
+  return std::make_unique<LevelBed>(collide);
 }
 
 CollisionRecord drawn_level_collision(const HopContext& context, double t,

@@ -26,37 +26,20 @@ DrawnContact loukertchenko_contact(double theta, double radius_deviate, double z
 
 namespace bed {
 
-namespace {
-
 // Each draw takes a radius deviate and a placement; a radius r_b <= 0
 // (z < -1/sigma_r) is drawn again, like the paper's beds.
-class LoukertchenkoBed final : public LevelBed {
- public:
-  std::unique_ptr<BedInteraction> clone() const override {
-    return std::make_unique<LoukertchenkoBed>(*this);
-  }
-
- protected:
-  CollisionRecord collide(const HopContext& context, double t,
-                          const GrainState& before) const override {
-    const Scene& scene = context.setup.scene();
-    const BedParameters& bed = scene.bed;
-    const double r = context.setup.grain().radius;
-    const double segment = scene.bed_model.placement_segment_ratio * bed.mean_diameter;
-    return drawn_level_collision(
-        context, t, before, [&](double theta, RandomStream& stream) -> std::optional<DrawnContact> {
-          const double z = stream.next_normal();
-          const double zeta = stream.next_uniform();
-          if (!(bed.mean_radius() + bed.radius_sd() * z > 0.0)) return std::nullopt;
-          return loukertchenko_contact(theta, z, zeta, r, bed, segment);
-        });
-  }
-};
-
-}  // namespace
-
-std::unique_ptr<BedInteraction> make_loukertchenko_bed(const SaltationSetup& /*setup*/) {
-  return std::make_unique<LoukertchenkoBed>();
+CollisionRecord loukertchenko_collision(const HopContext& context, double t, const GrainState& before) {
+  const Scene& scene = context.setup.scene();
+  const BedParameters& bed = scene.bed;
+  const double r = context.setup.grain().radius;
+  const double segment = scene.bed_model.placement_segment_ratio * bed.mean_diameter;
+  return drawn_level_collision(
+      context, t, before, [&](double theta, RandomStream& stream) -> std::optional<DrawnContact> {
+        const double z = stream.next_normal();
+        const double zeta = stream.next_uniform();
+        if (!(bed.mean_radius() + bed.radius_sd() * z > 0.0)) return std::nullopt;
+        return loukertchenko_contact(theta, z, zeta, r, bed, segment);
+      });
 }
 
 }  // namespace bed

@@ -23,34 +23,17 @@ LevelContact nino_garcia_contact(double theta, double zeta, double contact_dista
 
 namespace bed {
 
-namespace {
-
 // The bed particle has the mean radius; one uniform draw places the point.
-class NinoGarciaBed final : public LevelBed {
- public:
-  std::unique_ptr<BedInteraction> clone() const override {
-    return std::make_unique<NinoGarciaBed>(*this);
-  }
-
- protected:
-  CollisionRecord collide(const HopContext& context, double t,
-                          const GrainState& before) const override {
-    const Scene& scene = context.setup.scene();
-    const BedParameters& bed = scene.bed;
-    const double R = context.setup.grain().radius + bed.mean_radius();
-    const double spacing = scene.bed_model.neighbour_spacing_ratio * bed.mean_diameter;
-    return drawn_level_collision(
-        context, t, before, [&](double theta, RandomStream& stream) -> std::optional<DrawnContact> {
-          return DrawnContact{nino_garcia_contact(theta, stream.next_uniform(), R, spacing),
-                              bed.mean_radius()};
-        });
-  }
-};
-
-}  // namespace
-
-std::unique_ptr<BedInteraction> make_nino_garcia_bed(const SaltationSetup& /*setup*/) {
-  return std::make_unique<NinoGarciaBed>();
+CollisionRecord nino_garcia_collision(const HopContext& context, double t, const GrainState& before) {
+  const Scene& scene = context.setup.scene();
+  const BedParameters& bed = scene.bed;
+  const double R = context.setup.grain().radius + bed.mean_radius();
+  const double spacing = scene.bed_model.neighbour_spacing_ratio * bed.mean_diameter;
+  return drawn_level_collision(
+      context, t, before, [&](double theta, RandomStream& stream) -> std::optional<DrawnContact> {
+        return DrawnContact{nino_garcia_contact(theta, stream.next_uniform(), R, spacing),
+                            bed.mean_radius()};
+      });
 }
 
 }  // namespace bed

@@ -166,7 +166,7 @@ class SphereBed final : public BedInteraction {
 
 }  // namespace
 
-std::unique_ptr<BedInteraction> make_sphere_bed(const SaltationSetup& /*setup*/) {
+std::unique_ptr<BedInteraction> make_sphere_bed() {
   return std::make_unique<SphereBed>();
 }
 
