@@ -19,20 +19,28 @@ add_library(saltbed_core
   src/bed_statistics.cpp
   src/collision.cpp
   src/contact.cpp
+  src/descriptors.cpp
   src/drag_law.cpp
+  src/edit_distance.cpp
   src/flight_integrator.cpp
   src/flight_model.cpp
   src/flight_step.cpp
   src/flow_profile.cpp
   src/impulse_law.cpp
+  src/number_text.cpp
   src/outline.cpp
+  src/require.cpp
   src/random_stream.cpp
   src/saltation.cpp
+  src/scene_errors.cpp
   src/scene_file.cpp
+  src/scene_rules.cpp
+  src/scene_schema.cpp
   src/section.cpp
   src/section_study.cpp
   src/shields.cpp
   src/table1.cpp
+  src/toml_text.cpp
   src/trajectory_stepper.cpp
   src/accuracy_study.cpp)
 add_library(saltbed::core ALIAS saltbed_core)

@@ -5,16 +5,14 @@
 #include <string>
 
 #include "saltbed/error.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
 namespace {
 
 void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("Basset history: ") + what + " must be a finite number > 0, got " +
-                     std::to_string(value));
-  }
+  saltbed::require_positive(value, std::string("Basset history: ") + what);
 }
 
 // Compaction of the point buffer: the folded prefix is erased once it is

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "saltbed/error.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
@@ -23,18 +24,11 @@ double BedParameters::max_radius() const {
 }
 
 void BedParameters::validate() const {
-  if (!(mean_diameter > 0.0) || !std::isfinite(mean_diameter)) {
-    throw InputError("bed mean_diameter must be a finite number > 0, got " +
-                     std::to_string(mean_diameter));
-  }
-  if (!(sigma_r >= 0.0 && sigma_r <= kMaxSigmaR)) {
-    throw InputError("bed sigma_r (sd of radius / mean radius) must be in [0, 0.3] as in the "
-                     "paper, got " + std::to_string(sigma_r));
-  }
-  if (!(elevation_sd_ratio >= 0.0) || !std::isfinite(elevation_sd_ratio)) {
-    throw InputError("bed elevation_sd_ratio (sigma_y / d_mean) must be a finite number >= 0, got " +
-                     std::to_string(elevation_sd_ratio));
-  }
+  require_positive(mean_diameter, "bed mean_diameter");
+  // The paper's range (section 2).
+  require_in(sigma_r, Range::between(Range::End::Closed, 0.0, kMaxSigmaR, Range::End::Closed),
+             "bed sigma_r (sd of radius / mean radius)");
+  require_non_negative(elevation_sd_ratio, "bed elevation_sd_ratio (sigma_y / d_mean)");
   if (dead_end_draws < 1 || max_draws_per_sphere < dead_end_draws) {
     throw InputError("bed draw bounds need 1 <= dead_end_draws <= max_draws_per_sphere");
   }

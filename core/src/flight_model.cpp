@@ -13,23 +13,18 @@
 #include "saltbed/drag_law.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
 namespace {
 
 void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("flight model: ") + what + " must be a finite number > 0, got " +
-                     shortest_text(value));
-  }
+  saltbed::require_positive(value, std::string("flight model: ") + what);
 }
 
 void require_non_negative(double value, const char* what) {
-  if (!(value >= 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("flight model: ") + what + " must be a finite number >= 0, got " +
-                     shortest_text(value));
-  }
+  saltbed::require_non_negative(value, std::string("flight model: ") + what);
 }
 
 // Largest bed slope the model accepts (rad), as scene.hpp states: pi/4.

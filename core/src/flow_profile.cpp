@@ -10,6 +10,7 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
 #include "saltbed/shields.hpp"
 
 namespace saltbed {
@@ -17,10 +18,7 @@ namespace saltbed {
 namespace {
 
 void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("flow profile: ") + what + " must be a finite number > 0, got " +
-                     shortest_text(value));
-  }
+  saltbed::require_positive(value, std::string("flow profile: ") + what);
 }
 
 // The ratio of the rough law's length scale to k_s: u/u* = (1/kappa) ln(30 z/k_s).

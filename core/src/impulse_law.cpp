@@ -9,16 +9,14 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
 namespace {
 
 void require_finite(double value, const char* what) {
-  if (!std::isfinite(value)) {
-    throw InputError(std::string("impact: ") + what + " must be a finite number, got " +
-                     shortest_text(value));
-  }
+  saltbed::require_finite(value, std::string("impact: ") + what);
 }
 
 }  // namespace
@@ -39,29 +37,15 @@ std::string_view impact_mode_name(ImpactMode mode) {
 }
 
 void GrainProperties::validate() const {
-  // Written as !(x > 0) so that NaN fails too.
-  if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw InputError("grain radius must be a finite number > 0 (m), got " + shortest_text(radius));
-  }
-  if (!(density > 0.0) || !std::isfinite(density)) {
-    throw InputError("grain density must be a finite number > 0 (kg/m^3), got " +
-                     shortest_text(density));
-  }
+  require_positive(radius, "grain radius", "m");
+  require_positive(density, "grain density", "kg/m^3");
 }
 
 void ImpactParameters::validate() const {
-  if (!(restitution >= 0.0 && restitution <= 1.0)) {
-    throw InputError("restitution coefficient e must be in [0, 1], got " +
-                     shortest_text(restitution));
-  }
-  if (!(kinetic_friction >= 0.0) || !std::isfinite(kinetic_friction)) {
-    throw InputError("kinetic friction coefficient f_k must be a finite number >= 0, got " +
-                     shortest_text(kinetic_friction));
-  }
-  if (!(static_friction >= 0.0) || !std::isfinite(static_friction)) {
-    throw InputError("static friction coefficient f_s must be a finite number >= 0, got " +
-                     shortest_text(static_friction));
-  }
+  require_in(restitution, Range::between(Range::End::Closed, 0.0, 1.0, Range::End::Closed),
+             "restitution coefficient e");
+  require_non_negative(kinetic_friction, "kinetic friction coefficient f_k");
+  require_non_negative(static_friction, "static friction coefficient f_s");
   // Coulomb friction has f_k <= f_s. With f_k > f_s a slip just past
   // condition 8 would get a larger tangential impulse than the one that
   // stops the contact point: the slip would reverse, against the friction
@@ -70,18 +54,9 @@ void ImpactParameters::validate() const {
     throw InputError("kinetic friction f_k = " + shortest_text(kinetic_friction) +
                      " must not exceed static friction f_s = " + shortest_text(static_friction));
   }
-  if (!(fluid_density > 0.0) || !std::isfinite(fluid_density)) {
-    throw InputError("fluid density must be a finite number > 0 (kg/m^3), got " +
-                     shortest_text(fluid_density));
-  }
-  if (!(gamma >= 0.0) || !std::isfinite(gamma)) {
-    throw InputError("added-mass factor gamma must be a finite number >= 0, got " +
-                     shortest_text(gamma));
-  }
-  if (!(added_mass_coefficient >= 0.0) || !std::isfinite(added_mass_coefficient)) {
-    throw InputError("added-mass coefficient C_M must be a finite number >= 0, got " +
-                     shortest_text(added_mass_coefficient));
-  }
+  require_positive(fluid_density, "fluid density", "kg/m^3");
+  require_non_negative(gamma, "added-mass factor gamma");
+  require_non_negative(added_mass_coefficient, "added-mass coefficient C_M");
 }
 
 GrainInertia grain_inertia(const GrainProperties& grain, const ImpactParameters& parameters) {

@@ -8,18 +8,11 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
 namespace {
-
-// Written as !(x > 0) so that NaN fails too.
-void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string(what) + " must be a finite number > 0, got " +
-                     shortest_text(value));
-  }
-}
 
 // Submerged specific gravity s - 1 = rho_s / rho - 1 after checking the inputs.
 double submerged_specific_gravity(const FluidParameters& fluid, const ParticleParameters& particle,

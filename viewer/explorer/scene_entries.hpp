@@ -1,7 +1,8 @@
 #pragma once
-// The scene as a list of editable entries for the scene panel: every key
-// scene_to_toml writes, dotted as set_scene_value takes it, with its value
-// as TOML text and the comment (unit and range) the writer gives it.
+// The scene as a list of editable entries for the scene panel: every key of
+// the scene schema (scene_schema.hpp) that scene_to_toml writes, dotted as
+// set_scene_value takes it, with its value as TOML text and the comment
+// (unit and range) the writer gives it.
 
 #include <string>
 #include <string_view>
@@ -21,22 +22,20 @@ struct SceneEntry {
   bool given = true;
 };
 
-// Reads scene_to_toml's own layout: [table] headers, one `key = value
-// # comment` per line (its values hold no '#'), and `# key: not given,
-// what stands in` for an optional key left out.
+// In file order; an optional key left out is listed with what stands in
+// for it, a key given the other way (flow.shear_velocity computed from the
+// transport stage) not at all.
 std::vector<SceneEntry> scene_entries(const Scene& scene);
 
-// The parameters of the bed models (bed_model.hpp), in the scene panel's
-// order: bed.impact_level, bed.neighbour_spacing_ratio,
-// bed.placement_segment_ratio, collision.takeoff_speed_ratio,
-// collision.takeoff_angle.
+// The parameters of the bed models (bed_model.hpp): the schema's keys that
+// apply to some models only, in file order: bed.impact_level,
+// bed.lattice_origin, bed.neighbour_spacing_ratio, bed.placement_segment_ratio,
+// collision.takeoff_speed_ratio, collision.takeoff_angle.
 const std::vector<std::string_view>& bed_model_parameter_keys();
 bool is_bed_model_parameter(std::string_view key);
 
-// Whether a scene key means something for `model`: the impact level for
-// the level models, the neighbour spacing for nino_garcia, the placement
-// segment for loukertchenko, the take-off for lee_hsu; every key that is
-// not a model parameter always.
+// Whether a scene key means something for `model` (the schema's models of
+// the key); every key that is not a model parameter always.
 bool applies_to_model(std::string_view key, BedModel model);
 
 }  // namespace saltbed::explorer

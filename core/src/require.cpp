@@ -1,0 +1,81 @@
+#include "saltbed/require.hpp"
+
+#include <cmath>
+
+#include "saltbed/error.hpp"
+#include "saltbed/number_text.hpp"
+
+namespace saltbed {
+
+namespace {
+
+std::string bound_text(double value, std::string_view text) {
+  return text.empty() ? shortest_text(value, ExponentForm::AsWritten) : std::string(text);
+}
+
+bool two_ends(const Range& range) {
+  return range.low_end != Range::End::None && range.high_end != Range::End::None;
+}
+
+}  // namespace
+
+bool Range::contains(double value) const {
+  // Written as !(value > low) and so on, so that NaN fails too.
+  if (!std::isfinite(value)) return false;
+  if (low_end == End::Open && !(value > low)) return false;
+  if (low_end == End::Closed && !(value >= low)) return false;
+  if (high_end == End::Open && !(value < high)) return false;
+  if (high_end == End::Closed && !(value <= high)) return false;
+  return true;
+}
+
+std::string Range::bare_text() const {
+  if (two_ends(*this)) {
+    return std::string(low_end == End::Open ? "(" : "[") + bound_text(low, low_text) + ", " +
+           bound_text(high, high_text) + (high_end == End::Open ? ")" : "]");
+  }
+  if (low_end != End::None) {
+    return std::string(low_end == End::Open ? "> " : ">= ") + bound_text(low, low_text);
+  }
+  if (high_end != End::None) {
+    return std::string(high_end == End::Open ? "< " : "<= ") + bound_text(high, high_text);
+  }
+  return "finite";
+}
+
+std::string Range::text() const {
+  return two_ends(*this) ? "in " + bare_text() : bare_text();
+}
+
+std::string requirement_text(const Range& range, std::string_view unit) {
+  std::string text = "must be ";
+  if (two_ends(range)) {
+    text += range.text();
+  } else if (range.low_end == Range::End::None && range.high_end == Range::End::None) {
+    text += "a finite number";
+  } else {
+    text += "a finite number " + range.text();
+  }
+  if (!unit.empty()) text += " (" + std::string(unit) + ")";
+  return text;
+}
+
+void require_in(double value, const Range& range, std::string_view what, std::string_view unit) {
+  if (range.contains(value)) return;
+  throw InputError(std::string(what) + " " + requirement_text(range, unit) + ", got " +
+                   shortest_text(value));
+}
+
+void require_positive(double value, std::string_view what, std::string_view unit) {
+  require_in(value, kPositive, what, unit);
+}
+
+void require_non_negative(double value, std::string_view what, std::string_view unit) {
+  require_in(value, kNonNegative, what, unit);
+}
+
+void require_finite(double value, std::string_view what, std::string_view unit) {
+  require_in(value, kAnyFinite, what, unit);
+}
+
+}  // namespace saltbed
