@@ -18,6 +18,7 @@ add_executable(saltbed
   collide_command.cpp
   run_command.cpp
   run_scene.cpp
+  scene_docs_command.cpp
   section_command.cpp
   section_study_command.cpp
   table1_command.cpp)

@@ -14,6 +14,7 @@ void add_compare_command(CLI::App& app);
 void add_figures_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_scene_docs_command(CLI::App& app);
 void add_section_command(CLI::App& app);
 void add_section_study_command(CLI::App& app);
 void add_table1_command(CLI::App& app);

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
 #endif
   saltbed::cli::add_merge_command(app);
   saltbed::cli::add_run_command(app);
+  saltbed::cli::add_scene_docs_command(app);
   saltbed::cli::add_section_command(app);
   saltbed::cli::add_section_study_command(app);
   saltbed::cli::add_table1_command(app);

@@ -21,12 +21,16 @@ add_executable(saltbed_tests
   test_random_stream.cpp
   test_running_stats.cpp
   test_scene_file.cpp
+  test_scene_schema.cpp
   test_saltation.cpp
   test_section.cpp
   test_shields.cpp
   test_table1.cpp)
 target_link_libraries(saltbed_tests PRIVATE saltbed::core saltbed::compile_options
                       GTest::gtest GTest::gtest_main)
+# The schema tests parse the writer's TOML themselves.
+find_package(tomlplusplus REQUIRED)
+target_link_libraries(saltbed_tests PRIVATE tomlplusplus::tomlplusplus)
 # The scene tests read assets/scenes/*.toml from the source tree.
 target_compile_definitions(saltbed_tests PRIVATE SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(saltbed_tests DISCOVERY_TIMEOUT 60)

@@ -39,7 +39,7 @@ std::vector<BedModel> level_models() {
 
 void add_top_level_and_fluid(std::vector<SceneKey>& keys) {
   keys.push_back({.path = "name", .type = KeyType::Text, .quantity = "the scene's name",
-                  .doc = "the scene's name, for output (non-empty UTF-8)",
+                  .doc = "the scene's name, for output",
                   .default_text = "required", .text = SALTBED_MEMBER(std::string, name)});
   keys.push_back({.path = "seed", .type = KeyType::Count,
                   .quantity = "random seed (integer >= 0) of every bed, section and start",
@@ -157,14 +157,14 @@ void add_bed_model_parameters(std::vector<SceneKey>& keys) {
 
 void add_particle_and_bed(std::vector<SceneKey>& keys) {
   keys.push_back({.path = "particle.diameter", .quantity = "D", .unit = "m", .range = kPositive,
-                  .doc = "D", .default_text = "0.0005",
+                  .doc = "D", .default_text = "5e-4",
                   .real = SALTBED_MEMBER(double, particle.diameter)});
   keys.push_back({.path = "particle.density", .quantity = "rho_s", .unit = "kg/m^3",
                   .range = kPositive, .range_rule = "> fluid.density", .doc = "rho_s: quartz",
                   .default_text = "2650.0", .real = SALTBED_MEMBER(double, particle.density)});
   keys.push_back({.path = "bed.mean_diameter", .quantity = "d_mean", .unit = "m",
                   .range = kPositive, .doc = "d_mean of the bed spheres",
-                  .default_text = "0.0005", .real = SALTBED_MEMBER(double, bed.mean_diameter)});
+                  .default_text = "5e-4", .real = SALTBED_MEMBER(double, bed.mean_diameter)});
   keys.push_back({.path = "bed.sigma_r", .quantity = "sd of bed radii / mean radius",
                   .unit = "dimensionless",
                   .range = Range::between(kClosed, 0.0, kMaxSigmaR, kClosed),
@@ -238,7 +238,7 @@ void add_effects(std::vector<SceneKey>& keys) {
   }();
   for (std::size_t i = 0; i < kEffectDescriptors.size(); ++i) {
     const EffectDescriptor& row = kEffectDescriptors[i];
-    keys.push_back({.path = paths[i], .type = KeyType::Boolean, .quantity = row.doc,
+    keys.push_back({.path = paths[i], .type = KeyType::Boolean, .quantity = row.comment,
                     .doc = row.doc, .default_text = (Effects{}.*row.member) ? "true" : "false",
                     .effect = row.member});
   }
@@ -267,7 +267,7 @@ void add_forces_and_numerics(std::vector<SceneKey>& keys) {
                   .range = kPositive, .note = ", of all but dormand_prince",
                   .doc = "fixed step of explicit_euler, rk4 and exponential_euler (checked "
                          "always)",
-                  .default_text = "0.0001", .real = SALTBED_MEMBER(double, numerics.step)});
+                  .default_text = "1e-4", .real = SALTBED_MEMBER(double, numerics.step)});
   // Above 10 % the error control no longer controls anything.
   keys.push_back({.path = "numerics.tolerance", .quantity = "dormand_prince error per step",
                   .unit = "dimensionless", .range = Range::between(kOpen, 0.0, 0.1, kOpen),

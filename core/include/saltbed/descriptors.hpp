@@ -30,17 +30,24 @@ struct EffectDescriptor {
   bool Effects::*member;
   std::string_view name;   // the key under [effects] and in summary.json
   std::string_view label;
-  std::string_view doc;    // the scene file's comment
+  std::string_view comment;  // the scene file's comment, short
+  std::string_view doc;      // docs/scenes.md's meaning
 };
 
 // In the order of the scene file.
 inline constexpr std::array<EffectDescriptor, 6> kEffectDescriptors{{
-    {&Effects::drag, "drag", "drag", "drag force"},
-    {&Effects::lift, "lift", "lift", "shear lift force"},
-    {&Effects::added_mass, "added_mass", "added mass", "added-mass force"},
-    {&Effects::magnus, "magnus", "Magnus", "Magnus lift of the spin"},
-    {&Effects::rotation, "rotation", "rotation", "rotational drag torque on the spin"},
-    {&Effects::basset, "basset", "Basset", "Basset history force, flight and impact parts"},
+    {&Effects::drag, "drag", "drag", "drag force", "drag force, C_D from `forces.drag_law`"},
+    {&Effects::lift, "lift", "lift", "shear lift force",
+     "shear lift, C_L on the difference of squared relative velocities at the top and bottom "
+     "of the grain"},
+    {&Effects::added_mass, "added_mass", "added mass", "added-mass force",
+     "added-mass force, C_M = `forces.added_mass_coefficient`"},
+    {&Effects::magnus, "magnus", "Magnus", "Magnus lift of the spin",
+     "Magnus lift of the grain's spin relative to the fluid"},
+    {&Effects::rotation, "rotation", "rotation", "rotational drag torque on the spin",
+     "rotational drag torque on the spin"},
+    {&Effects::basset, "basset", "Basset", "Basset history force, flight and impact parts",
+     "Basset history force, with its impact part (both or neither)"},
 }};
 
 inline constexpr std::array<Descriptor<IntegratorKind>, 4> kIntegratorDescriptors{{

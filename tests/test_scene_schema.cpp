@@ -1,0 +1,206 @@
+// The scene schema (scene_schema.hpp): it covers every key the writer
+// writes, its defaults are those of a default-constructed Scene, every
+// numeric key refuses NaN, infinities and values out of its range with a
+// message naming the key, every shipped scene reads back exactly, and
+// docs/scenes.md's key tables are those the schema generates.
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "saltbed/descriptors.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/scene.hpp"
+#include "saltbed/scene_docs.hpp"
+#include "saltbed/scene_file.hpp"
+#include "saltbed/scene_schema.hpp"
+
+namespace saltbed {
+namespace {
+
+const std::string kAssets = SALTBED_ASSETS_DIR;
+
+// The default scene with every optional key given, so that the writer
+// writes every key once (the flow by u*, then by T).
+Scene scene_with_every_key(bool by_transport_stage) {
+  Scene scene = load_scene(kAssets + "/scenes/default.toml");
+  set_scene_value(scene, "flow.roughness_height", "6e-4");
+  set_scene_value(scene, "bed.impact_level", "2.5e-4");
+  set_scene_value(scene, "bed.lattice_origin", "1e-4");
+  set_scene_value(scene, by_transport_stage ? "flow.transport_stage" : "flow.shear_velocity",
+                  by_transport_stage ? "1.5" : "0.03");
+  return scene;
+}
+
+// The dotted keys of a TOML document.
+void collect_keys(const toml::table& table, const std::string& prefix,
+                  std::set<std::string>& keys) {
+  for (const auto& [name, node] : table) {
+    const std::string path = prefix.empty() ? std::string(name.str())
+                                            : prefix + "." + std::string(name.str());
+    if (node.is_table()) {
+      collect_keys(*node.as_table(), path, keys);
+    } else {
+      keys.insert(path);
+    }
+  }
+}
+
+TEST(SceneSchema, CoversEveryKeyTheWriterWrites) {
+  std::set<std::string> written;
+  for (const bool by_stage : {false, true}) {
+    collect_keys(toml::parse(scene_to_toml(scene_with_every_key(by_stage))), "", written);
+  }
+  std::set<std::string> schema;
+  for (const SceneKey& key : scene_keys()) schema.insert(std::string(key.path));
+  EXPECT_EQ(written, schema);
+  // One row per key, and every effect of the descriptor table is a key.
+  EXPECT_EQ(schema.size(), scene_keys().size());
+  for (const EffectDescriptor& effect : kEffectDescriptors) {
+    const SceneKey* key = find_scene_key("effects." + std::string(effect.name));
+    ASSERT_NE(key, nullptr) << effect.name;
+    EXPECT_EQ(key->effect, effect.member) << effect.name;
+  }
+}
+
+TEST(SceneSchema, DefaultsAreThoseOfADefaultConstructedScene) {
+  const Scene defaults;
+  for (const SceneKey& key : scene_keys()) {
+    SCOPED_TRACE(std::string(key.path));
+    const std::string_view text = key.default_text;
+    ASSERT_FALSE(text.empty());
+    if (text == "required" || text == "none") continue;  // the file must give them
+    if (text.starts_with("not given")) {
+      EXPECT_FALSE(key.is_given(defaults));
+      continue;
+    }
+    EXPECT_TRUE(key.is_given(defaults));
+    EXPECT_EQ(key_value_text(key, defaults), text);
+  }
+}
+
+TEST(SceneSchema, EveryKeyHasADocAndAppliesToKnownModels) {
+  for (const SceneKey& key : scene_keys()) {
+    SCOPED_TRACE(std::string(key.path));
+    EXPECT_FALSE(key.doc.empty());
+    EXPECT_FALSE(key_comment(key).empty());
+    if (key.type == KeyType::Choice) {
+      EXPECT_FALSE(key.choices.empty());
+    }
+  }
+  // bed.model's written comment names every bed model.
+  const std::string comment = key_comment(*find_scene_key("bed.model"));
+  for (const auto& model : bed_model_descriptors()) {
+    EXPECT_NE(comment.find(model.name), std::string::npos) << model.name;
+  }
+}
+
+// A number as TOML text ("0.0" rather than "0").
+std::string toml_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  std::string text = out.str();
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+// Values a numeric key must refuse: NaN, both infinities, and one value
+// beyond each end of its range.
+std::vector<std::string> refused_values(const SceneKey& key) {
+  std::vector<std::string> values{"nan", "inf", "-inf"};
+  const Range& range = key.range;
+  if (range.low_end != Range::End::None) {
+    values.push_back(toml_text(range.low_end == Range::End::Open ? range.low : range.low - 1.0));
+  }
+  if (range.high_end != Range::End::None) {
+    values.push_back(
+        toml_text(range.high_end == Range::End::Open ? range.high : range.high + 1.0));
+  }
+  return values;
+}
+
+TEST(SceneSchema, EveryNumericKeyRefusesNanInfinityAndValuesOutOfRange) {
+  const Scene original = scene_with_every_key(false);
+  for (const SceneKey& key : scene_keys()) {
+    std::vector<std::string> values;
+    if (key.type == KeyType::Real || key.type == KeyType::OptionalReal) {
+      values = refused_values(key);
+    } else if (key.type == KeyType::Vector2) {
+      values = {"[nan, 0.0]", "[0.0, inf]"};
+    } else if (key.type == KeyType::Count) {
+      values = {"-1"};
+      if (key.minimum > 0) values.push_back(std::to_string(key.minimum - 1));
+    } else {
+      continue;
+    }
+    for (const std::string& value : values) {
+      SCOPED_TRACE(std::string(key.path) + " = " + value);
+      Scene scene = original;
+      try {
+        set_scene_value(scene, key.path, value);
+        ADD_FAILURE() << "accepted";
+      } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("set: " + std::string(key.path) + ": "),
+                  std::string::npos)
+            << error.what();
+      }
+    }
+  }
+}
+
+TEST(SceneSchema, EveryShippedSceneReadsBackExactly) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& folder : {kAssets + "/scenes", kAssets + "/scenes/hard"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+      if (entry.path().extension() == ".toml") files.push_back(entry.path());
+    }
+  }
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const Scene scene = load_scene(file);
+    const std::string text = scene_to_toml(scene);
+    // Shortest round-trip numbers: equal text is equal bits.
+    EXPECT_EQ(scene_to_toml(parse_scene(text, "echo")), text);
+  }
+  for (const bool by_stage : {false, true}) {
+    const std::string text = scene_to_toml(scene_with_every_key(by_stage));
+    EXPECT_EQ(scene_to_toml(parse_scene(text, "echo")), text);
+  }
+}
+
+TEST(SceneSchema, DocsKeyTablesAreUpToDate) {
+  const std::string file = kAssets + "/../docs/scenes.md";
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in) << file;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_EQ(update_scene_docs(text), text)
+      << "docs/scenes.md is stale: run 'saltbed scene-docs docs/scenes.md'";
+  // Every table of the schema has its mark.
+  for (const std::string& table : scene_tables()) {
+    if (table == "run.start") continue;  // with [run]
+    EXPECT_NE(text.find("<!-- keys: " + table), std::string::npos) << table;
+  }
+}
+
+TEST(SceneSchema, RangesReadAsTheirText) {
+  EXPECT_EQ(kPositive.text(), "> 0");
+  EXPECT_EQ(kNonNegative.text(), ">= 0");
+  EXPECT_EQ(find_scene_key("flow.bed_slope")->range.text(), "in [0, pi/4)");
+  EXPECT_EQ(requirement_text(kPositive, "m"), "must be a finite number > 0 (m)");
+  EXPECT_FALSE(kPositive.contains(0.0));
+  EXPECT_FALSE(kAnyFinite.contains(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_TRUE(find_scene_key("collision.restitution")->range.contains(1.0));
+}
+
+}  // namespace
+}  // namespace saltbed
