@@ -16,6 +16,7 @@
 #include "run_rows.hpp"
 #include "saltbed/bed_generator.hpp"
 #include "saltbed/collision.hpp"
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/parallel.hpp"
@@ -63,9 +64,14 @@ void append_and_remove(std::ostream& out, const fs::path& part) {
   fs::remove(part);
 }
 
+// One entry per effect descriptor; nlohmann::json keeps its keys sorted, so
+// the order of the table does not change summary.json.
 nlohmann::json effects_json(const Effects& e) {
-  return {{"drag", e.drag},       {"lift", e.lift},         {"added_mass", e.added_mass},
-          {"magnus", e.magnus},   {"rotation", e.rotation}, {"basset", e.basset}};
+  nlohmann::json effects = nlohmann::json::object();
+  for (const EffectDescriptor& effect : kEffectDescriptors) {
+    effects[std::string(effect.name)] = e.*effect.member;
+  }
+  return effects;
 }
 
 std::string stage_name(RunStage stage) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "saltbed/descriptors.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/trajectory_stepper.hpp"
@@ -19,13 +20,8 @@ using Clock = std::chrono::steady_clock;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string_view integrator_label(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::ExplicitEuler: return "explicit_euler";
-    case IntegratorKind::RungeKutta4: return "rk4";
-    case IntegratorKind::DormandPrince: return "dormand_prince";
-    case IntegratorKind::ExponentialEuler: return "exponential_euler";
-  }
-  return "unknown";
+  const std::string_view name = descriptor_name(kIntegratorDescriptors, kind);
+  return name.empty() ? "unknown" : name;
 }
 
 // A hop of the study that flies longer than this (s; hops of the default
@@ -133,7 +129,7 @@ std::string NumericsSetting::label() const {
   const bool adaptive = integrator == IntegratorKind::DormandPrince;
   std::snprintf(text, sizeof text, "%s %s %.0e %s", std::string(integrator_label(integrator)).c_str(),
                 adaptive ? "tol" : "step", parameter,
-                contact == ContactDetection::Located ? "located" : "end_of_step");
+                std::string(descriptor_name(kContactDescriptors, contact)).c_str());
   return text;
 }
 
@@ -294,20 +290,13 @@ std::vector<EffectRow> run_effects_study(const Scene& scene, std::uint64_t traje
   Scene base = scene;
   base.run.hops = hops;
   const Ensemble reference = run_ensemble(base, trajectories);
-  struct Switch {
-    const char* name;
-    bool Effects::*flag;
-  };
-  const Switch switches[] = {{"drag", &Effects::drag},           {"lift", &Effects::lift},
-                             {"added_mass", &Effects::added_mass}, {"magnus", &Effects::magnus},
-                             {"rotation", &Effects::rotation},   {"basset", &Effects::basset}};
   std::vector<EffectRow> rows;
-  for (const Switch& s : switches) {
+  for (const EffectDescriptor& effect : kEffectDescriptors) {
     Scene switched = base;
-    switched.effects.*s.flag = !(base.effects.*s.flag);
+    switched.effects.*effect.member = !(base.effects.*effect.member);
     EffectRow row;
-    row.effect = s.name;
-    row.on_in_scene = base.effects.*s.flag;
+    row.effect = effect.name;
+    row.on_in_scene = base.effects.*effect.member;
     row.base_seconds_per_hop = reference.seconds_per_hop;
     const Ensemble e = run_ensemble(switched, trajectories);
     row.seconds_per_hop = e.seconds_per_hop;

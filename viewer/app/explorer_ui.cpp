@@ -15,6 +15,7 @@
 #include "explorer/scene_entries.hpp"
 #include "explorer/view_drawing.hpp"
 #include "gl/imgui_canvas.hpp"
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 
 namespace saltbed::viewer {
@@ -455,10 +456,10 @@ void ExplorerUi::scene_panel(ExplorerState& state) {
   const BedModel model = scene.bed_model.model;
   int current = 0;
   std::vector<std::string> labels;
-  for (int k = 0; k < kBedModelCount; ++k) {
-    const BedModel m = all_bed_models()[k];
-    if (m == model) current = k;
-    labels.push_back(std::string(bed_model_name(m)) + ": " + std::string(bed_model_citation(m)));
+  const auto& models = bed_model_descriptors();
+  for (const auto& row : models) {
+    if (row.value == model) current = static_cast<int>(labels.size());
+    labels.push_back(std::string(row.name) + ": " + std::string(row.label));
   }
   ImGui::SetNextItemWidth(-80.0f);
   if (ImGui::BeginCombo("bed model", labels[static_cast<std::size_t>(current)].c_str())) {
@@ -467,7 +468,7 @@ void ExplorerUi::scene_panel(ExplorerState& state) {
           k != current) {
         // A TOML string (built by appending: GCC 12 warns falsely on "\"" + s).
         std::string value(1, '"');
-        value.append(bed_model_name(all_bed_models()[k])).push_back('"');
+        value.append(models[static_cast<std::size_t>(k)].name).push_back('"');
         edit(state, "bed.model", value);
       }
       if (k == current) ImGui::SetItemDefaultFocus();
@@ -527,14 +528,16 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
   Session& s = *state.session;
   const explorer::Segment& segment = s.segment_at(s.position());
   const NumericsParameters& n = segment.scene.numerics;
-  const char* integrators[] = {"explicit_euler", "rk4", "dormand_prince", "exponential_euler"};
-  const IntegratorKind kinds[] = {IntegratorKind::ExplicitEuler, IntegratorKind::RungeKutta4,
-                                  IntegratorKind::DormandPrince, IntegratorKind::ExponentialEuler};
+  // The combos list the descriptor tables' names, in their order (the names
+  // are string literals, so their data() ends in a NUL as ImGui needs).
+  std::vector<const char*> integrators;
   int current = 0;
-  for (int k = 0; k < 4; ++k) {
-    if (kinds[k] == n.integrator) current = k;
+  for (const auto& row : kIntegratorDescriptors) {
+    if (row.value == n.integrator) current = static_cast<int>(integrators.size());
+    integrators.push_back(row.name.data());
   }
-  if (ImGui::Combo("integrator", &current, integrators, 4)) {
+  if (ImGui::Combo("integrator", &current, integrators.data(),
+                   static_cast<int>(integrators.size()))) {
     edit(state, "numerics.integrator", std::string("\"") + integrators[current] + "\"");
   }
   const bool adaptive = n.integrator == IntegratorKind::DormandPrince;
@@ -545,9 +548,13 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
     std::snprintf(text, sizeof text, "%.17g", value);
     edit(state, adaptive ? "numerics.tolerance" : "numerics.step", text);
   }
-  int contact = n.contact == ContactDetection::Located ? 0 : 1;
-  const char* contacts[] = {"located", "end_of_step"};
-  if (ImGui::Combo("contact", &contact, contacts, 2)) {
+  std::vector<const char*> contacts;
+  int contact = 0;
+  for (const auto& row : kContactDescriptors) {
+    if (row.value == n.contact) contact = static_cast<int>(contacts.size());
+    contacts.push_back(row.name.data());
+  }
+  if (ImGui::Combo("contact", &contact, contacts.data(), static_cast<int>(contacts.size()))) {
     edit(state, "numerics.contact", std::string("\"") + contacts[contact] + "\"");
   }
   ImGui::Separator();

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <utility>
 
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed::explorer {
 
@@ -359,18 +361,13 @@ void Session::set(std::string_view key, std::string_view value) {
 }
 
 std::vector<std::string_view> Session::effect_names() {
-  return {"drag", "lift", "added_mass", "magnus", "rotation", "basset"};
+  return descriptor_names(kEffectDescriptors);
 }
 
 bool Session::effect_value(const Effects& effects, std::string_view effect) {
-  if (effect == "drag") return effects.drag;
-  if (effect == "lift") return effects.lift;
-  if (effect == "added_mass") return effects.added_mass;
-  if (effect == "magnus") return effects.magnus;
-  if (effect == "rotation") return effects.rotation;
-  if (effect == "basset") return effects.basset;
-  throw InputError("unknown effect '" + std::string(effect) +
-                   "'; expected drag, lift, added_mass, magnus, rotation or basset");
+  if (const EffectDescriptor* row = find_effect(effect)) return effects.*row->member;
+  throw InputError("unknown effect '" + std::string(effect) + "'; expected " +
+                   choice_list(effect_names(), false));
 }
 
 void Session::toggle_effect(std::string_view effect) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/descriptors.hpp"
 #include "saltbed/render/figures.hpp"
 
 namespace saltbed::render {
@@ -31,14 +32,10 @@ Color integrator_color(IntegratorKind kind) {
   return palette::kInk;
 }
 
-const char* integrator_title(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::ExplicitEuler: return "explicit Euler";
-    case IntegratorKind::RungeKutta4: return "RK4";
-    case IntegratorKind::DormandPrince: return "Dormand\u2013Prince 5(4)";
-    case IntegratorKind::ExponentialEuler: return "exponential Euler";
-  }
-  return "";
+// The legend's name of an integrator: its descriptor's label.
+std::string integrator_title(IntegratorKind kind) {
+  const Descriptor<IntegratorKind>* row = find_descriptor(kIntegratorDescriptors, kind);
+  return row != nullptr ? std::string(row->label) : std::string();
 }
 
 void panel(Canvas& canvas, const Rect& area, const AccuracyStudy& study, bool by_time,
