@@ -5,6 +5,7 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/require.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed {
 
@@ -24,11 +25,14 @@ double BedParameters::max_radius() const {
 }
 
 void BedParameters::validate() const {
-  require_positive(mean_diameter, "bed mean_diameter");
-  // The paper's range (section 2).
-  require_in(sigma_r, Range::between(Range::End::Closed, 0.0, kMaxSigmaR, Range::End::Closed),
-             "bed sigma_r (sd of radius / mean radius)");
-  require_non_negative(elevation_sd_ratio, "bed elevation_sd_ratio (sigma_y / d_mean)");
+  // The ranges of the scene keys these fields are (scene_schema.hpp), looked
+  // up once; sigma_r's is the paper's (section 2).
+  static const Range& diameter_range = scene_key_range("bed.mean_diameter");
+  static const Range& sigma_range = scene_key_range("bed.sigma_r");
+  static const Range& elevation_range = scene_key_range("bed.elevation_sd_ratio");
+  require_in(mean_diameter, diameter_range, "bed mean_diameter");
+  require_in(sigma_r, sigma_range, "bed sigma_r (sd of radius / mean radius)");
+  require_in(elevation_sd_ratio, elevation_range, "bed elevation_sd_ratio (sigma_y / d_mean)");
   if (dead_end_draws < 1 || max_draws_per_sphere < dead_end_draws) {
     throw InputError("bed draw bounds need 1 <= dead_end_draws <= max_draws_per_sphere");
   }

@@ -10,6 +10,7 @@
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
 #include "saltbed/require.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed {
 
@@ -42,10 +43,17 @@ void GrainProperties::validate() const {
 }
 
 void ImpactParameters::validate() const {
-  require_in(restitution, Range::between(Range::End::Closed, 0.0, 1.0, Range::End::Closed),
-             "restitution coefficient e");
-  require_non_negative(kinetic_friction, "kinetic friction coefficient f_k");
-  require_non_negative(static_friction, "static friction coefficient f_s");
+  // The ranges of the scene keys these fields are (scene_schema.hpp), looked
+  // up once.
+  static const Range& restitution_range = scene_key_range("collision.restitution");
+  static const Range& kinetic_range = scene_key_range("collision.kinetic_friction");
+  static const Range& static_range = scene_key_range("collision.static_friction");
+  static const Range& fluid_range = scene_key_range("fluid.density");
+  static const Range& gamma_range = scene_key_range("collision.gamma");
+  static const Range& added_mass_range = scene_key_range("forces.added_mass_coefficient");
+  require_in(restitution, restitution_range, "restitution coefficient e");
+  require_in(kinetic_friction, kinetic_range, "kinetic friction coefficient f_k");
+  require_in(static_friction, static_range, "static friction coefficient f_s");
   // Coulomb friction has f_k <= f_s. With f_k > f_s a slip just past
   // condition 8 would get a larger tangential impulse than the one that
   // stops the contact point: the slip would reverse, against the friction
@@ -54,9 +62,9 @@ void ImpactParameters::validate() const {
     throw InputError("kinetic friction f_k = " + shortest_text(kinetic_friction) +
                      " must not exceed static friction f_s = " + shortest_text(static_friction));
   }
-  require_positive(fluid_density, "fluid density", "kg/m^3");
-  require_non_negative(gamma, "added-mass factor gamma");
-  require_non_negative(added_mass_coefficient, "added-mass coefficient C_M");
+  require_in(fluid_density, fluid_range, "fluid density", "kg/m^3");
+  require_in(gamma, gamma_range, "added-mass factor gamma");
+  require_in(added_mass_coefficient, added_mass_range, "added-mass coefficient C_M");
 }
 
 GrainInertia grain_inertia(const GrainProperties& grain, const ImpactParameters& parameters) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <stdexcept>
 
 #include "saltbed/descriptors.hpp"
 #include "toml_text.hpp"
@@ -358,6 +359,12 @@ const SceneKey* find_scene_key(std::string_view path) {
     if (key.path == path) return &key;
   }
   return nullptr;
+}
+
+const Range& scene_key_range(std::string_view path) {
+  const SceneKey* key = find_scene_key(path);
+  if (key == nullptr) throw std::logic_error("no scene key " + std::string(path));
+  return key->range;
 }
 
 const std::vector<std::string>& scene_tables() {

@@ -17,6 +17,7 @@
 #include "gl/imgui_canvas.hpp"
 #include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/number_text.hpp"
 
 namespace saltbed::viewer {
 
@@ -544,9 +545,8 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
   double value = adaptive ? n.tolerance : n.step;
   if (ImGui::InputDouble(adaptive ? "tolerance" : "step (s)", &value, 0.0, 0.0, "%.3g",
                          ImGuiInputTextFlags_EnterReturnsTrue)) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    edit(state, adaptive ? "numerics.tolerance" : "numerics.step", text);
+    edit(state, adaptive ? "numerics.tolerance" : "numerics.step",
+         shortest_text(value, ExponentForm::AsWritten));
   }
   std::vector<const char*> contacts;
   int contact = 0;

@@ -101,6 +101,11 @@ std::span<const SceneKey> scene_keys();
 // The key at `path`, or null.
 const SceneKey* find_scene_key(std::string_view path);
 
+// The range of the key at `path`, for the engine's own checks of structs
+// that hold scene keys (ImpactParameters, BedParameters), so that a range is
+// written once. Throws std::logic_error for a path the schema lacks.
+const Range& scene_key_range(std::string_view path);
+
 // Every table: each prefix of a key ("run" and "run.start").
 const std::vector<std::string>& scene_tables();
 bool is_scene_table(std::string_view name);
