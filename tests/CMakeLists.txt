@@ -13,6 +13,7 @@ add_executable(saltbed_tests
   test_contact.cpp
   test_flight_integrator.cpp
   test_flight_step.cpp
+  test_descriptors.cpp
   test_drag_law.cpp
   test_flight_model.cpp
   test_flow_profile.cpp

@@ -14,6 +14,32 @@ const std::vector<Descriptor<BedModel>>& bed_model_descriptors() {
   return rows;
 }
 
+const std::vector<Descriptor<HopOutcome>>& hop_outcome_descriptors() {
+  struct Text {
+    HopOutcome value;
+    std::string_view label;
+    std::string_view doc;
+  };
+  static constexpr std::array<Text, kHopOutcomeCount> kTexts{{
+      {HopOutcome::Impact, "impact", "the hop ended in an impact: an ordinary hop"},
+      {HopOutcome::Rest, "at rest", "the grain came to rest (SaltationLimits)"},
+      {HopOutcome::Suspended, "suspended", "the flight lasted longer than "
+                                           "numerics.max_hop_duration"},
+      {HopOutcome::StepLimit, "step limit", "the flight needed more than "
+                                            "numerics.max_steps_per_hop steps"},
+      {HopOutcome::Invalid, "invalid", "the state stopped being finite or left the model's "
+                                       "range"},
+  }};
+  static const std::vector<Descriptor<HopOutcome>> rows = [] {
+    std::vector<Descriptor<HopOutcome>> table;
+    for (const Text& text : kTexts) {
+      table.push_back({text.value, hop_outcome_name(text.value), text.label, text.doc});
+    }
+    return table;
+  }();
+  return rows;
+}
+
 const EffectDescriptor* find_effect(std::string_view name) {
   for (const EffectDescriptor& effect : kEffectDescriptors) {
     if (effect.name == name) return &effect;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "saltbed/bed_model.hpp"
+#include "saltbed/saltation.hpp"
 #include "saltbed/scene.hpp"
 
 namespace saltbed {
@@ -106,6 +107,10 @@ inline constexpr std::array<Descriptor<SectionStart>, 2> kSectionStartDescriptor
 
 // The bed models, from bed_model.hpp's names and citations (label).
 const std::vector<Descriptor<BedModel>>& bed_model_descriptors();
+
+// The ends of a hop, from saltation.hpp's names (hop_outcome_name), in the
+// order of HopOutcome.
+const std::vector<Descriptor<HopOutcome>>& hop_outcome_descriptors();
 
 // The row of `value` in a descriptor table (an array or a vector), or null
 // for a value cast out of its enumeration.
