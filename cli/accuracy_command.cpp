@@ -13,9 +13,11 @@
 #include "commands.hpp"
 #include "output_file.hpp"
 #include "saltbed/accuracy_study.hpp"
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed::cli {
 
@@ -105,8 +107,8 @@ void run_accuracy(const AccuracyCommandOptions& options) {
       return !s.label().starts_with(options.integrator + " ");
     });
     if (study_options.settings.empty()) {
-      throw InputError("--integrator " + options.integrator +
-                       ": expected explicit_euler, rk4, dormand_prince or exponential_euler");
+      throw InputError("--integrator " + options.integrator + ": expected " +
+                       choice_list(descriptor_names(kIntegratorDescriptors), false));
     }
   }
   const auto start = std::chrono::steady_clock::now();
@@ -134,7 +136,8 @@ void run_accuracy(const AccuracyCommandOptions& options) {
   nlohmann::json summary;
   summary["scene"] = scene.name;
   summary["hops"] = study.rows.empty() ? 0 : study.rows[0].hops;
-  summary["reference"] = {{"integrator", "dormand_prince"},
+  summary["reference"] = {{"integrator", std::string(descriptor_name(
+                                             kIntegratorDescriptors, IntegratorKind::DormandPrince))},
                           {"tolerance", kReferenceTolerance},
                           {"seconds_per_hop", study.reference_seconds_per_hop},
                           {"evaluations_per_hop", study.reference_evaluations_per_hop}};
@@ -201,8 +204,8 @@ void add_accuracy_command(CLI::App& app) {
                       "reference trajectories (default 10, quick 4)");
   command->add_option("--hops", options->hops, "hops compared per trajectory (default 100, quick 25)");
   command->add_option("--integrator", options->integrator,
-                      "study only this integrator (explicit_euler, rk4, dormand_prince, "
-                      "exponential_euler)");
+                      "study only this integrator (" +
+                          choice_list(descriptor_names(kIntegratorDescriptors), false) + ")");
   command->add_option("--assets", options->assets, "the assets directory (font)")
       ->capture_default_str();
   command->callback([options] { run_accuracy(*options); });

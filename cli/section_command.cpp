@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,12 +14,20 @@
 #include "commands.hpp"
 #include "output_file.hpp"
 #include "saltbed/collision.hpp"
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/section.hpp"
 
 namespace saltbed::cli {
 
 namespace {
+
+// The accepted --start values: the section-start descriptors' names.
+std::vector<std::string> section_start_names() {
+  std::vector<std::string> names;
+  for (const auto& row : kSectionStartDescriptors) names.emplace_back(row.name);
+  return names;
+}
 
 struct SectionOptions {
   double sigma_r = 0.0;
@@ -154,7 +163,7 @@ void add_section_command(CLI::App& app) {
   command->add_option("--count", options->count, "independent sections")->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
   command->add_option("--start", options->start, "section start: stationary or paper")
-      ->check(CLI::IsMember({"stationary", "paper"}))
+      ->check(CLI::IsMember(section_start_names()))
       ->capture_default_str();
   command->add_option("--trigger", options->trigger,
                       "build when the grain's lowest point reaches the highest possible "

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "saltbed/error.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
@@ -92,9 +93,7 @@ std::optional<SectionContact> contact_on_path(const Path& path, double t_start, 
                                               std::uint64_t index_b,
                                               const CollisionSearchOptions& options) {
   section_parameters.validate();
-  if (!(grain_radius > 0.0) || !std::isfinite(grain_radius)) {
-    throw InputError("collision search: the grain radius must be a finite number > 0");
-  }
+  require_positive(grain_radius, "collision search: the grain radius");
   if (!(t_limit > t_start)) throw InputError("collision search: t_limit must exceed t_start");
   const double r = grain_radius;
   const BedParameters& bed = section_parameters.bed;

@@ -100,10 +100,7 @@ ImpactResult resolve_impact(const GrainState& grain, const GrainProperties& prop
   require_finite(grain.omega, "grain angular velocity omega");
   require_finite(bed.x, "bed sphere x");
   require_finite(bed.y, "bed sphere y");
-  if (!(bed.r > 0.0) || !std::isfinite(bed.r)) {
-    throw InputError("impact: bed sphere radius must be a finite number > 0, got " +
-                     shortest_text(bed.r));
-  }
+  require_positive(bed.r, "impact: bed sphere radius");
 
   // Contact (eq. 3 with equality). hypot does not overflow for far-apart
   // centres, and coincident centres give distance 0, rejected here before

@@ -101,9 +101,7 @@ double resolve_shear_velocity(const Scene& scene) {
         "given");
   }
   const double stage = *scene.flow.transport_stage;
-  if (!(stage >= 0.0) || !std::isfinite(stage)) {
-    throw InputError("transport stage T must be a finite number >= 0, got " + shortest_text(stage));
-  }
+  require_non_negative(stage, "transport stage T");
   const double u_c = critical_shear_velocity(scene.fluid, scene.particle, scene.flow.shields_curve,
                                              scene.forces.gravity);
   // T = (u*^2 - u*c^2) / u*c^2  <=>  u* = u*c sqrt(1 + T).
