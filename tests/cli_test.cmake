@@ -251,6 +251,22 @@ expect_match("accuracy output" "recommended: dormand_prince" "${OUT}")
 run_saltbed(2 "accuracy bad target" accuracy "${SCENES}/default.toml" --quick --target -1)
 run_saltbed(2 "accuracy on a bed scene" accuracy "${SCENES}/bed_only.toml" --quick)
 
+# scene-docs: the committed docs/scenes.md is up to date; a stale copy is
+# reported (exit 2) and regenerated in place.
+set(scenes_md "${SCENES}/../../docs/scenes.md")
+run_saltbed(0 "scene-docs check" scene-docs --check "${scenes_md}")
+file(READ "${scenes_md}" scenes_text)
+string(REPLACE "| `restitution` |" "| `restitution (stale)` |" stale_text "${scenes_text}")
+file(WRITE "${WORK_DIR}/stale_scenes.md" "${stale_text}")
+run_saltbed(2 "scene-docs stale" scene-docs --check "${WORK_DIR}/stale_scenes.md")
+expect_match("scene-docs stale message" "^saltbed: [^\n]*stale[^\n]*\n$" "${ERR}")
+run_saltbed(0 "scene-docs regenerate" scene-docs "${WORK_DIR}/stale_scenes.md")
+file(READ "${WORK_DIR}/stale_scenes.md" regenerated_text)
+if(NOT regenerated_text STREQUAL scenes_text)
+  message(SEND_ERROR "scene-docs did not regenerate the stale copy to the committed text")
+  math(EXPR failures "${failures} + 1")
+endif()
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} command-line check(s) failed")
 endif()
