@@ -1,16 +1,17 @@
 #pragma once
 // Scene files: a Scene (scene.hpp) written as TOML, read back, checked, and
-// changed one key at a time. The format, key by key with units, defaults
-// and ranges, is in docs/scenes.md; assets/scenes/default.toml is the
-// reference scene.
+// changed one key at a time. The keys, with their units, defaults and
+// ranges, are the rows of the scene schema (scene_schema.hpp), which drives
+// all four and generates docs/scenes.md's key tables;
+// assets/scenes/default.toml is the reference scene.
 //
 // Every error is an InputError whose one-line message names the source (a
 // file name, or "set" for set_scene_value), the line and column when the
 // TOML text gives them, the dotted key (e.g. collision.restitution) and
 // what was expected:
 //
-//   scenes/wet.toml:14:15: collision.restitution: restitution coefficient e
-//   must be in [0, 1], got 1.2
+//   scenes/wet.toml:14:15: collision.restitution: must be in [0, 1]
+//   (dimensionless), got 1.2
 //
 // Two values of the impulse law are not keys of their own: after every
 // parse or set, scene.collision.fluid_density is scene.fluid.density and
