@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "saltbed/error.hpp"
+#include "saltbed/require.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed {
 
@@ -23,18 +25,14 @@ double BedParameters::max_radius() const {
 }
 
 void BedParameters::validate() const {
-  if (!(mean_diameter > 0.0) || !std::isfinite(mean_diameter)) {
-    throw InputError("bed mean_diameter must be a finite number > 0, got " +
-                     std::to_string(mean_diameter));
-  }
-  if (!(sigma_r >= 0.0 && sigma_r <= kMaxSigmaR)) {
-    throw InputError("bed sigma_r (sd of radius / mean radius) must be in [0, 0.3] as in the "
-                     "paper, got " + std::to_string(sigma_r));
-  }
-  if (!(elevation_sd_ratio >= 0.0) || !std::isfinite(elevation_sd_ratio)) {
-    throw InputError("bed elevation_sd_ratio (sigma_y / d_mean) must be a finite number >= 0, got " +
-                     std::to_string(elevation_sd_ratio));
-  }
+  // The ranges of the scene keys these fields are (scene_schema.hpp), looked
+  // up once; sigma_r's is the paper's (section 2).
+  static const Range& diameter_range = scene_key_range("bed.mean_diameter");
+  static const Range& sigma_range = scene_key_range("bed.sigma_r");
+  static const Range& elevation_range = scene_key_range("bed.elevation_sd_ratio");
+  require_in(mean_diameter, diameter_range, "bed mean_diameter");
+  require_in(sigma_r, sigma_range, "bed sigma_r (sd of radius / mean radius)");
+  require_in(elevation_sd_ratio, elevation_range, "bed elevation_sd_ratio (sigma_y / d_mean)");
   if (dead_end_draws < 1 || max_draws_per_sphere < dead_end_draws) {
     throw InputError("bed draw bounds need 1 <= dead_end_draws <= max_draws_per_sphere");
   }

@@ -10,16 +10,15 @@
 #include "saltbed/collision_angle.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
+#include "saltbed/scene_schema.hpp"
 
 namespace saltbed {
 
 namespace {
 
 void require_finite(double value, const char* what) {
-  if (!std::isfinite(value)) {
-    throw InputError(std::string("impact: ") + what + " must be a finite number, got " +
-                     shortest_text(value));
-  }
+  saltbed::require_finite(value, std::string("impact: ") + what);
 }
 
 }  // namespace
@@ -40,29 +39,22 @@ std::string_view impact_mode_name(ImpactMode mode) {
 }
 
 void GrainProperties::validate() const {
-  // Written as !(x > 0) so that NaN fails too.
-  if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw InputError("grain radius must be a finite number > 0 (m), got " + shortest_text(radius));
-  }
-  if (!(density > 0.0) || !std::isfinite(density)) {
-    throw InputError("grain density must be a finite number > 0 (kg/m^3), got " +
-                     shortest_text(density));
-  }
+  require_positive(radius, "grain radius", "m");
+  require_positive(density, "grain density", "kg/m^3");
 }
 
 void ImpactParameters::validate() const {
-  if (!(restitution >= 0.0 && restitution <= 1.0)) {
-    throw InputError("restitution coefficient e must be in [0, 1], got " +
-                     shortest_text(restitution));
-  }
-  if (!(kinetic_friction >= 0.0) || !std::isfinite(kinetic_friction)) {
-    throw InputError("kinetic friction coefficient f_k must be a finite number >= 0, got " +
-                     shortest_text(kinetic_friction));
-  }
-  if (!(static_friction >= 0.0) || !std::isfinite(static_friction)) {
-    throw InputError("static friction coefficient f_s must be a finite number >= 0, got " +
-                     shortest_text(static_friction));
-  }
+  // The ranges of the scene keys these fields are (scene_schema.hpp), looked
+  // up once.
+  static const Range& restitution_range = scene_key_range("collision.restitution");
+  static const Range& kinetic_range = scene_key_range("collision.kinetic_friction");
+  static const Range& static_range = scene_key_range("collision.static_friction");
+  static const Range& fluid_range = scene_key_range("fluid.density");
+  static const Range& gamma_range = scene_key_range("collision.gamma");
+  static const Range& added_mass_range = scene_key_range("forces.added_mass_coefficient");
+  require_in(restitution, restitution_range, "restitution coefficient e");
+  require_in(kinetic_friction, kinetic_range, "kinetic friction coefficient f_k");
+  require_in(static_friction, static_range, "static friction coefficient f_s");
   // Coulomb friction has f_k <= f_s. With f_k > f_s a slip just past
   // condition 8 would get a larger tangential impulse than the one that
   // stops the contact point: the slip would reverse, against the friction
@@ -71,18 +63,9 @@ void ImpactParameters::validate() const {
     throw InputError("kinetic friction f_k = " + shortest_text(kinetic_friction) +
                      " must not exceed static friction f_s = " + shortest_text(static_friction));
   }
-  if (!(fluid_density > 0.0) || !std::isfinite(fluid_density)) {
-    throw InputError("fluid density must be a finite number > 0 (kg/m^3), got " +
-                     shortest_text(fluid_density));
-  }
-  if (!(gamma >= 0.0) || !std::isfinite(gamma)) {
-    throw InputError("added-mass factor gamma must be a finite number >= 0, got " +
-                     shortest_text(gamma));
-  }
-  if (!(added_mass_coefficient >= 0.0) || !std::isfinite(added_mass_coefficient)) {
-    throw InputError("added-mass coefficient C_M must be a finite number >= 0, got " +
-                     shortest_text(added_mass_coefficient));
-  }
+  require_in(fluid_density, fluid_range, "fluid density", "kg/m^3");
+  require_in(gamma, gamma_range, "added-mass factor gamma");
+  require_in(added_mass_coefficient, added_mass_range, "added-mass coefficient C_M");
 }
 
 GrainInertia grain_inertia(const GrainProperties& grain, const ImpactParameters& parameters) {
@@ -118,10 +101,7 @@ ImpactResult resolve_impact(const GrainState& grain, const GrainProperties& prop
   require_finite(grain.omega, "grain angular velocity omega");
   require_finite(bed.x, "bed sphere x");
   require_finite(bed.y, "bed sphere y");
-  if (!(bed.r > 0.0) || !std::isfinite(bed.r)) {
-    throw InputError("impact: bed sphere radius must be a finite number > 0, got " +
-                     shortest_text(bed.r));
-  }
+  require_positive(bed.r, "impact: bed sphere radius");
 
   // Contact (eq. 3 with equality). hypot does not overflow for far-apart
   // centres, and coincident centres give distance 0, rejected here before

@@ -8,18 +8,11 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/require.hpp"
 
 namespace saltbed {
 
 namespace {
-
-// Written as !(x > 0) so that NaN fails too.
-void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string(what) + " must be a finite number > 0, got " +
-                     shortest_text(value));
-  }
-}
 
 // Submerged specific gravity s - 1 = rho_s / rho - 1 after checking the inputs.
 double submerged_specific_gravity(const FluidParameters& fluid, const ParticleParameters& particle,
@@ -108,9 +101,7 @@ double resolve_shear_velocity(const Scene& scene) {
         "given");
   }
   const double stage = *scene.flow.transport_stage;
-  if (!(stage >= 0.0) || !std::isfinite(stage)) {
-    throw InputError("transport stage T must be a finite number >= 0, got " + shortest_text(stage));
-  }
+  require_non_negative(stage, "transport stage T");
   const double u_c = critical_shear_velocity(scene.fluid, scene.particle, scene.flow.shields_curve,
                                              scene.forces.gravity);
   // T = (u*^2 - u*c^2) / u*c^2  <=>  u* = u*c sqrt(1 + T).
