@@ -118,7 +118,7 @@ void run_unit(const Scene& scene, const SaltationSetup* setup, std::uint64_t k,
       const double t_limit = below_every_centre / -start.velocity.y();
       const Grain grain{setup->grain(), start.omega};
       const std::optional<CollisionRecord> record = collide_on_path(
-          path, 0.0, t_limit, grain, scene.collision, setup->section(), scene.seed, k, 0);
+          path, 0.0, t_limit, grain, setup->impact(), setup->section(), scene.seed, k, 0);
       if (!record) throw LimitError("collision stage: trajectory " + std::to_string(k) +
                                     " reached no bed sphere");
       std::ofstream out(stem + ".collisions.csv", std::ios::binary);

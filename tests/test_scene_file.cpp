@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "saltbed/error.hpp"
+#include "saltbed/saltation.hpp"
 #include "saltbed/scene.hpp"
 #include "saltbed/scene_file.hpp"
 #include "saltbed/section.hpp"
@@ -47,9 +48,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.collision.restitution, b.collision.restitution);
   EXPECT_EQ(a.collision.kinetic_friction, b.collision.kinetic_friction);
   EXPECT_EQ(a.collision.static_friction, b.collision.static_friction);
-  EXPECT_EQ(a.collision.fluid_density, b.collision.fluid_density);
   EXPECT_EQ(a.collision.gamma, b.collision.gamma);
-  EXPECT_EQ(a.collision.added_mass_coefficient, b.collision.added_mass_coefficient);
   EXPECT_EQ(a.effects.drag, b.effects.drag);
   EXPECT_EQ(a.effects.lift, b.effects.lift);
   EXPECT_EQ(a.effects.added_mass, b.effects.added_mass);
@@ -184,8 +183,11 @@ TEST(SceneFile, DefaultSceneLoads) {
   EXPECT_EQ(scene.run.start.velocity.y(), 0.0);
   EXPECT_EQ(scene.run.start.omega, 0.0);
   // One fluid and one C_M for the flight and the impact.
-  EXPECT_EQ(scene.collision.fluid_density, scene.fluid.density);
-  EXPECT_EQ(scene.collision.added_mass_coefficient, scene.forces.added_mass_coefficient);
+  const SaltationSetup setup(scene);
+  EXPECT_EQ(setup.impact().fluid_density, scene.fluid.density);
+  EXPECT_EQ(setup.impact().added_mass_coefficient, scene.forces.added_mass_coefficient);
+  EXPECT_EQ(setup.impact().restitution, scene.collision.restitution);
+  EXPECT_EQ(setup.impact().gamma, scene.collision.gamma);
   // The start clears the bed's reach, as its comment says.
   EXPECT_GE(scene.run.start.height,
             reachable_top_height(scene.bed) + 0.5 * scene.particle.diameter);
@@ -250,8 +252,6 @@ TEST(SceneFile, RoundTripWithEveryKeyChanged) {
   scene.run.start.height = 4.0e-3;
   scene.run.start.velocity = Eigen::Vector2d(-0.01, 1e-300);
   scene.run.start.omega = -12.5;
-  scene.collision.fluid_density = scene.fluid.density;
-  scene.collision.added_mass_coefficient = scene.forces.added_mass_coefficient;
   validate_scene(scene, "in code");
 
   const std::string text = scene_to_toml(scene);
@@ -515,11 +515,15 @@ TEST(SceneFile, SetSceneValueSetsOneKey) {
   set_scene_value(scene, "name", "\"changed\"");
   EXPECT_EQ(scene.name, "changed");
 
-  // The impulse law follows the fluid and C_M.
+  // The impulse law follows the fluid and C_M: they have no copy to set.
   set_scene_value(scene, "fluid.density", "1200");
-  EXPECT_EQ(scene.collision.fluid_density, 1200.0);
   set_scene_value(scene, "forces.added_mass_coefficient", "0.7");
-  EXPECT_EQ(scene.collision.added_mass_coefficient, 0.7);
+  const ImpactParameters impact = impact_parameters(scene.collision, scene.fluid.density,
+                                                    scene.forces.added_mass_coefficient);
+  EXPECT_EQ(impact.fluid_density, 1200.0);
+  EXPECT_EQ(impact.added_mass_coefficient, 0.7);
+  EXPECT_THROW(set_scene_value(scene, "collision.fluid_density", "1200"), InputError);
+  EXPECT_THROW(set_scene_value(scene, "collision.added_mass_coefficient", "0.7"), InputError);
 
   // The flow stays given once.
   set_scene_value(scene, "flow.shear_velocity", "0.02");
@@ -591,13 +595,15 @@ TEST(SceneFile, ValidateSceneChecksScenesBuiltInCode) {
   both.flow.shear_velocity = 0.02;
   EXPECT_TRUE(contains(message(both), "code: flow.shear_velocity: given together"));
 
-  // The impulse law's copy of the fluid out of step.
+  // The impulse law has no copy of the fluid to fall out of step: another
+  // fluid or C_M set in code is a valid scene, and its impact uses them.
   Scene fluid = scene;
   fluid.fluid.density = 1200.0;
-  EXPECT_TRUE(contains(message(fluid), "code: collision.fluid_density: "));
-  Scene added_mass = scene;
-  added_mass.forces.added_mass_coefficient = 0.6;
-  EXPECT_TRUE(contains(message(added_mass), "code: collision.added_mass_coefficient: "));
+  fluid.forces.added_mass_coefficient = 0.6;
+  EXPECT_EQ(message(fluid), "accepted");
+  const SaltationSetup fluid_setup(fluid);
+  EXPECT_EQ(fluid_setup.impact().fluid_density, 1200.0);
+  EXPECT_EQ(fluid_setup.impact().added_mass_coefficient, 0.6);
 
   // Values a scene file could not hold.
   Scene seed = scene;

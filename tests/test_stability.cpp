@@ -228,7 +228,7 @@ std::vector<CollisionRecord> collision_stage(const Scene& scene) {
   parallel_for(scene.run.trajectories, 0, [&](std::uint64_t k) {
     feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);  // traps are per thread
     const std::optional<CollisionRecord> r = collide_on_path(
-        path, 0.0, t_limit, grain, scene.collision, setup.section(), scene.seed, k, 0);
+        path, 0.0, t_limit, grain, setup.impact(), setup.section(), scene.seed, k, 0);
     if (r) {
       records[k] = *r;
       found[k] = 1;

@@ -43,6 +43,18 @@ void GrainProperties::validate() const {
   require_positive(density, "grain density", "kg/m^3");
 }
 
+ImpactParameters impact_parameters(const CollisionParameters& collision, double fluid_density,
+                                   double added_mass_coefficient) {
+  ImpactParameters p;
+  p.restitution = collision.restitution;
+  p.kinetic_friction = collision.kinetic_friction;
+  p.static_friction = collision.static_friction;
+  p.fluid_density = fluid_density;
+  p.gamma = collision.gamma;
+  p.added_mass_coefficient = added_mass_coefficient;
+  return p;
+}
+
 void ImpactParameters::validate() const {
   // The ranges of the scene keys these fields are (scene_schema.hpp), looked
   // up once.

@@ -57,7 +57,9 @@ SaltationSetup::SaltationSetup(const Scene& scene, const SaltationLimits& limits
   grain_.radius = 0.5 * scene_.particle.diameter;
   grain_.density = scene_.particle.density;
   grain_.validate();
-  scene_.collision.validate();
+  impact_ = impact_parameters(scene_.collision, scene_.fluid.density,
+                              scene_.forces.added_mass_coefficient);
+  impact_.validate();
   // The paper's algorithm builds its section at 3 sigma_y; saltbed's
   // default at the highest top a sphere can have, so no contact is missed;
   // the level models at their impact level (bed_model.hpp).

@@ -138,12 +138,6 @@ void check_required_keys(const Scene& scene, const Where& where) {
   }
 }
 
-// One fluid and one C_M for the flight and the impact.
-void synchronise(Scene& scene) {
-  scene.collision.fluid_density = scene.fluid.density;
-  scene.collision.added_mass_coefficient = scene.forces.added_mass_coefficient;
-}
-
 // Each key's range first, so that a rule reads values that are in range.
 void validate_impl(const Scene& scene, const Where& where) {
   check_name(scene, where);
@@ -151,7 +145,6 @@ void validate_impl(const Scene& scene, const Where& where) {
   check_flow_given(scene, where);
   check_grain_sinks(scene, where);
   check_bed_model(scene, where);
-  check_impact_fluid(scene, where);
   check_frictions(scene, where);
   check_engine_structs(scene, where);
   check_stage(scene, where);
@@ -201,7 +194,6 @@ Scene parse_scene(std::string_view text, const std::string& source_name) {
   Scene scene;
   read_table(document, "", scene, where, given);
   check_required_keys(scene, where);
-  synchronise(scene);
   validate_impl(scene, where);
   return scene;
 }
@@ -257,7 +249,6 @@ void set_scene_value(Scene& scene, std::string_view path, std::string_view value
   if (key->path == "flow.shear_velocity") changed.flow.transport_stage.reset();
   if (key->path == "flow.transport_stage") changed.flow.shear_velocity = 0.0;
   const std::vector<std::string> given{std::string(key->path)};
-  synchronise(changed);
   validate_impl(changed, Where{source, nullptr, &given});
   scene = std::move(changed);
 }

@@ -100,7 +100,7 @@ void check_grain_sinks(const Scene& scene, const Where& where) {
 }
 
 void check_frictions(const Scene& scene, const Where& where) {
-  const ImpactParameters& c = scene.collision;
+  const CollisionParameters& c = scene.collision;
   if (c.kinetic_friction > c.static_friction) {
     fail(where, "collision.kinetic_friction",
          "kinetic friction f_k = " + show(c.kinetic_friction) +
@@ -154,22 +154,6 @@ void check_start_above_reach(const Scene& scene, const Where& where) {
   }
 }
 
-void check_impact_fluid(const Scene& scene, const Where& where) {
-  // parse_scene and set_scene_value keep these equal; a Scene built in code
-  // must too, or flight and impact would see different fluids.
-  if (scene.collision.fluid_density != scene.fluid.density) {
-    fail(where, "collision.fluid_density",
-         "is " + show(scene.collision.fluid_density) + " kg/m^3 but must equal fluid.density = " +
-             show(scene.fluid.density) + " kg/m^3 (one fluid for flight and impact)");
-  }
-  if (scene.collision.added_mass_coefficient != scene.forces.added_mass_coefficient) {
-    fail(where, "collision.added_mass_coefficient",
-         "is " + show(scene.collision.added_mass_coefficient) +
-             " but must equal forces.added_mass_coefficient = " +
-             show(scene.forces.added_mass_coefficient) + " (one C_M for flight and impact)");
-  }
-}
-
 void check_engine_structs(const Scene& scene, const Where& where) {
   // Every key is in range by now, so a failure here is a bound that is not
   // a key; the struct's own message says which.
@@ -181,7 +165,8 @@ void check_engine_structs(const Scene& scene, const Where& where) {
     }
   };
   run("bed", scene.bed);
-  run("collision", scene.collision);
+  run("collision", impact_parameters(scene.collision, scene.fluid.density,
+                                     scene.forces.added_mass_coefficient));
 }
 
 }  // namespace saltbed

@@ -28,8 +28,6 @@ void check_bed_model(const Scene& scene, const Where& where);
 void check_stage(const Scene& scene, const Where& where);
 // The grain starts above the bed's reach.
 void check_start_above_reach(const Scene& scene, const Where& where);
-// The impulse law's copy of the fluid and of C_M equal to the flight's.
-void check_impact_fluid(const Scene& scene, const Where& where);
 // The engine's own invariant checks of the parameter structs (the bed's draw
 // bounds are not keys, but a Scene built in code can break them).
 void check_engine_structs(const Scene& scene, const Where& where);

@@ -49,9 +49,9 @@ struct GrainProperties {
   void validate() const;
 };
 
-// Coefficients of the impact (paper eqs. 7 and 8) and of the fluid that
-// moves with the grain.
-struct ImpactParameters {
+// The coefficients of the impact (paper eqs. 7 and 8): the scene's
+// collision keys (collision.*, scene_schema.hpp).
+struct CollisionParameters {
   // e (dimensionless), in [0, 1]: v_n+ = -e v_n- (eq. 7). 0.65 fitted flume
   // data best in Moreno-Casas & Bombardelli (2019).
   double restitution = 0.65;
@@ -62,11 +62,24 @@ struct ImpactParameters {
   // |I_tau(no slip)| <= f_s I_n (condition 8). Equal to f_k by default, which
   // makes the impact continuous across condition 8.
   double static_friction = 0.1;
-  // rho_f (kg/m^3), > 0: sets the added mass; water.
-  double fluid_density = 1000.0;
   // gamma (dimensionless), finite and >= 0: how much of the added mass the
   // bed's nearness lets take part in the impact (eq. 7); a scene parameter.
   double gamma = 1.0;
+
+  bool operator==(const CollisionParameters&) const = default;
+};
+
+// Everything the impulse law reads: the impact's coefficients and the fluid
+// that moves with the grain. A scene's impact takes the fluid of its flight
+// (fluid.density, forces.added_mass_coefficient; impact_parameters()), so
+// that flight and impact see one fluid and one C_M.
+struct ImpactParameters {
+  double restitution = 0.65;      // e, as CollisionParameters
+  double kinetic_friction = 0.1;  // f_k, as CollisionParameters
+  double static_friction = 0.1;   // f_s, as CollisionParameters
+  // rho_f (kg/m^3), > 0: sets the added mass; water.
+  double fluid_density = 1000.0;
+  double gamma = 1.0;  // as CollisionParameters
   // C_M (dimensionless), finite and >= 0: added-mass coefficient, lambda =
   // C_M rho_f V; 0.5 is the potential-flow value for a sphere.
   double added_mass_coefficient = 0.5;
@@ -74,6 +87,11 @@ struct ImpactParameters {
   // Throws InputError naming the field and its allowed range.
   void validate() const;
 };
+
+// The impulse law's parameters of an impact with the given coefficients in
+// a fluid of density rho_f (kg/m^3) and added-mass coefficient C_M.
+ImpactParameters impact_parameters(const CollisionParameters& collision, double fluid_density,
+                                   double added_mass_coefficient);
 
 // Masses and inertia the impulse law uses (paper notation).
 struct GrainInertia {

@@ -122,6 +122,9 @@ class SaltationSetup {
   const SaltationLimits& limits() const { return limits_; }
   const SectionParameters& section() const { return section_; }
   const GrainProperties& grain() const { return grain_; }
+  // The impulse law's parameters: the collision keys with the flight's fluid
+  // density and added-mass coefficient.
+  const ImpactParameters& impact() const { return impact_; }
   double trigger_height() const { return trigger_height_; }
   double rest_speed() const { return rest_speed_; }
 
@@ -132,6 +135,7 @@ class SaltationSetup {
   SaltationLimits limits_;
   SectionParameters section_;
   GrainProperties grain_;
+  ImpactParameters impact_;
   double trigger_height_;
   double rest_speed_;
 };

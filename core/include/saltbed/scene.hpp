@@ -153,7 +153,7 @@ struct Scene {
   SectionStart section_start = SectionStart::Stationary;
   // The bed and collision model: the paper's, or one it reviews (bed_model.hpp).
   BedModelParameters bed_model;
-  ImpactParameters collision;       // restitution, frictions, gamma, C_M of the impact
+  CollisionParameters collision;    // restitution, frictions, gamma of the impact
   Effects effects;
   ForceParameters forces;
   NumericsParameters numerics;

@@ -13,10 +13,9 @@
 //   scenes/wet.toml:14:15: collision.restitution: must be in [0, 1]
 //   (dimensionless), got 1.2
 //
-// Two values of the impulse law are not keys of their own: after every
-// parse or set, scene.collision.fluid_density is scene.fluid.density and
-// scene.collision.added_mass_coefficient is scene.forces.added_mass_coefficient
-// (one fluid and one C_M for flight and impact).
+// The impulse law takes its fluid from the flight's keys, fluid.density and
+// forces.added_mass_coefficient (SaltationSetup::impact()): one fluid and one
+// C_M for flight and impact, with no copy in the collision table.
 
 #include <filesystem>
 #include <string>

@@ -26,7 +26,7 @@ CollisionRecord lee_hsu_collision(const HopContext& context, double t, const Gra
   collision.trigger_time = t;
   collision.time = t;
   collision.before = before;
-  const GrainInertia inertia = grain_inertia(grain, scene.collision);
+  const GrainInertia inertia = grain_inertia(grain, context.setup.impact());
   const Eigen::Vector2d v = lee_hsu_takeoff(scene.bed_model, context.model.shear_velocity());
   ImpactResult& result = collision.impact;
   result.normal = {0.0, 1.0};

@@ -101,7 +101,7 @@ CollisionRecord drawn_level_collision(const HopContext& context, double t,
     collision.bed = {centre.x(), centre.y(), drawn->bed_radius};
     if (before.velocity.dot(contact.offset) >= 0.0) continue;
     collision.impact =
-        resolve_impact(before, context.setup.grain(), collision.bed, scene.collision);
+        resolve_impact(before, context.setup.grain(), collision.bed, context.setup.impact());
     return collision;
   }
   throw LimitError("the " + std::string(bed_model_name(scene.bed_model.model)) + " model drew " +

@@ -150,7 +150,7 @@ class SphereBed final : public BedInteraction {
     const double v_n = touching.velocity.dot(contact.geometry.normal);
     if (!(v_n < 0.0)) return {};
     collision.impact = resolve_impact(touching, context.setup.grain(), collision.bed,
-                                      context.setup.scene().collision);
+                                      context.setup.impact());
     if (context.record_sections) {
       collision.section = {section_->parameters().start, section_->anchor_x(),
                            section_->start_segment(), section_->spheres()};

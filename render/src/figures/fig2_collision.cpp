@@ -49,7 +49,7 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
                                                                : SectionTrigger::Reachable;
   const Grain grain{setup.grain(), 0.0};
   const std::optional<CollisionRecord> found = collide_on_path(
-      path, 0.0, 1.0, grain, scene.collision, setup.section(), context.seed, 0, 0, options);
+      path, 0.0, 1.0, grain, setup.impact(), setup.section(), context.seed, 0, 0, options);
   draw_title(canvas, "Fig. 2  The moment before a collision: local section, trigger zone, "
                      "path and contact (eqs. 3\u20135)");
   if (!found) return;  // a descent always meets the bed; kept for safety

@@ -133,7 +133,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     before.position = (r + bed.r) * n;
     before.velocity = {0.25, -0.08};
     before.omega = -60.0;
-    impact = resolve_impact(before, setup.grain(), bed, scene.collision);
+    impact = resolve_impact(before, setup.grain(), bed, setup.impact());
     source = "chosen state: \u03b1 = 30\u00b0, v\u207b = (0.25, \u22120.08) m/s, \u03c9\u207b = \u221260 rad/s";
   }
 
