@@ -307,7 +307,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       row("time", "%.6f s", c.time);
       if (c.has_geometry) {
         row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
-        text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eqs. 9)" : "slip (eqs. 10)");
+        text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eq. 10)" : "slip (eq. 11)");
         row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
         row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
         row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
