@@ -21,6 +21,7 @@
 #include "output_file.hpp"
 #include "override_options.hpp"
 #include "run_scene.hpp"
+#include "saltbed/angles.hpp"
 #include "saltbed/bed_model.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
@@ -65,7 +66,6 @@ std::uint64_t outcome(const ModelRow& row, const char* name) {
 bool has_angles(const ModelRow& row) {
   return has_contact_geometry(row.model) && impacts(row)["alpha"]["count"].get<std::uint64_t>() > 0;
 }
-double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
 // Empty for a value that does not exist (NaN), else the exact number.
 std::string csv_number(double value) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/trajectory_stepper.hpp"
@@ -16,7 +17,6 @@ namespace saltbed {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string_view integrator_label(IntegratorKind kind) {
   switch (kind) {
@@ -83,7 +83,7 @@ AccuracyRow compare(const NumericsSetting& setting, const std::vector<FlownHop>&
     length.push_back(std::abs(a.hop.length() - r.hop.length()) / D);
     apex.push_back(std::abs(a.hop.apex_y - r.hop.apex_y) / D);
     alpha.push_back(std::abs(a.impact->collision.impact.alpha - r.impact->collision.impact.alpha) *
-                    kRadToDeg);
+                    kDegreesPerRadian);
     speed.push_back(std::abs(a.impact->collision.before.velocity.norm() -
                              r.impact->collision.before.velocity.norm()) /
                     u_star);
@@ -253,7 +253,7 @@ struct Ensemble {
 class EnsembleObserver final : public SaltationObserver {
  public:
   explicit EnsembleObserver(Ensemble& e) : e_(e) {}
-  void on_impact(const ImpactRecord& i) override { e_.alpha.add(i.collision.impact.alpha * kRadToDeg); }
+  void on_impact(const ImpactRecord& i) override { e_.alpha.add(i.collision.impact.alpha * kDegreesPerRadian); }
   void on_hop(const HopRecord& h) override {
     ++e_.hops;
     evaluations += h.evaluations;

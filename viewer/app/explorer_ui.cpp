@@ -15,6 +15,7 @@
 #include "explorer/scene_entries.hpp"
 #include "explorer/view_drawing.hpp"
 #include "gl/imgui_canvas.hpp"
+#include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
 
 namespace saltbed::viewer {
@@ -44,7 +45,6 @@ const std::size_t kShortcutCount = std::size(kShortcuts);
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Bins of the history panel's histograms.
 constexpr int kHistogramBins = 30;
 
@@ -306,14 +306,14 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
       if (c.has_geometry) {
-        row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
+        row("alpha (eq. 4)", "%.3f deg", degrees(i.alpha));
         text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eq. 10)" : "slip (eq. 11)");
         row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
         row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
         row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
       } else {
         const BedModelParameters& m = segment.scene.bed_model;
-        row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, m.takeoff_angle * kRadToDeg);
+        row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, degrees(m.takeoff_angle));
         row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
       }
       row("v before", "(%.4f, %.4f) m/s", c.before.velocity.x(), c.before.velocity.y());
@@ -388,7 +388,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
         ImGui::Text("%.2f", c.before.position.x() / D);
         ImGui::TableSetColumnIndex(3);
         if (c.has_geometry) {
-          ImGui::Text("%.1f", c.impact.alpha * kRadToDeg);
+          ImGui::Text("%.1f", degrees(c.impact.alpha));
         } else {
           ImGui::TextDisabled("-");
         }
@@ -597,7 +597,7 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
     row("hop length", "%.2e D", ref.length_error / D);
     row("apex height", "%.2e D", ref.apex_error / D);
     if (ref.has_geometry) {
-      row("impact angle", "%.2e deg", ref.alpha_error * kRadToDeg);
+      row("impact angle", "%.2e deg", degrees(ref.alpha_error));
     } else {
       text_row("impact angle", "none (fixed take-off)");
     }
@@ -629,7 +629,7 @@ void ExplorerUi::history_panel(ExplorerState& state) {
       ++takeoffs;
       continue;
     }
-    angles.push_back(impact.record.collision.impact.alpha * kRadToDeg);
+    angles.push_back(degrees(impact.record.collision.impact.alpha));
   }
   ImGui::Text("Up to the cursor:");
   plot("hop length", lengths, "D");

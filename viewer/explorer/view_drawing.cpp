@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
 
 namespace saltbed::explorer {
@@ -102,7 +103,7 @@ std::string takeoff_text(const Segment& segment) {
   const BedModelParameters& m = segment.scene.bed_model;
   char text[80];
   std::snprintf(text, sizeof text, "%.3g u* at %.3g\u00b0", m.takeoff_speed_ratio,
-                m.takeoff_angle * 180.0 / std::numbers::pi);
+                degrees(m.takeoff_angle));
   return text;
 }
 
@@ -355,7 +356,7 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
     canvas.label(t_tip, "\u03c4", text, 4.0, 0.0);
     const Stroke vertical{palette::kInk.with_alpha(0.6), 0.8, {3.0, 2.0}};
     canvas.line(bed, {bed.x, bed.y + r_b + 0.35}, vertical);
-    const double alpha_deg = i.alpha * 180.0 / std::numbers::pi;
+    const double alpha_deg = degrees(i.alpha);
     canvas.arc(bed, std::max(0.7 * r_b, 0.5 * kMinArrowPixels / f.pixels_per_d), 0.5 * std::numbers::pi, 0.5 * std::numbers::pi + i.alpha,
                {palette::kInk, 1.1, {}}, format("\u03b1 = %.1f\u00b0", alpha_deg), 13.0);
     canvas.marker(contact, 7.0, palette::kContact);
@@ -391,7 +392,7 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
                   std::to_string(track.record.hop) + ")");
   if (c.has_geometry) {
-    lines.push_back(format("\u03b1 = %.2f\u00b0", i.alpha * 180.0 / std::numbers::pi) +
+    lines.push_back(format("\u03b1 = %.2f\u00b0", degrees(i.alpha)) +
                     (i.mode == ImpactMode::Stick ? ", stick" : ", slip"));
   } else {
     lines.push_back("fixed take-off " + takeoff_text(segment_of(f, track)) + ", " +

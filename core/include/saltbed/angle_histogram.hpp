@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <vector>
+
+#include "saltbed/angles.hpp"
 
 namespace saltbed {
 
@@ -22,8 +23,7 @@ struct AngleHistogram {
     for (int k = 0; k <= kAngleBins; ++k) edges_degrees.push_back(-90.0 + k * kAngleBinDegrees);
   }
   void add(double alpha) {  // rad
-    const double degrees = alpha * 180.0 / std::numbers::pi;
-    const int bin = static_cast<int>(std::floor((degrees + 90.0) / kAngleBinDegrees));
+    const int bin = static_cast<int>(std::floor((degrees(alpha) + 90.0) / kAngleBinDegrees));
     counts[static_cast<std::size_t>(std::clamp(bin, 0, kAngleBins - 1))] += 1;
   }
 };

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/collision.hpp"
 #include "saltbed/path.hpp"
 #include "saltbed/render/figures.hpp"
@@ -215,7 +216,7 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   TextStyle right = note;
   right.align = Align::End;
   right.baseline = Baseline::Bottom;
-  const double alpha_degrees = record.impact.alpha * 180.0 / std::numbers::pi;
+  const double alpha_degrees = degrees(record.impact.alpha);
   std::snprintf(text, sizeof text, "\u03b1 = %s%.1f\u00b0 (eq. 4)",
                 alpha_degrees < 0.0 ? "\u2212" : "", std::abs(alpha_degrees));
   canvas.label({x1, hit.y + 2.0 * rr}, text, right, -4.0, -11.0);

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/impulse_law.hpp"
 #include "saltbed/render/figures.hpp"
@@ -31,9 +32,8 @@ namespace saltbed::render {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kAlphaLow = 25.0 * kDegree;
-constexpr double kAlphaHigh = 35.0 * kDegree;
+constexpr double kAlphaLow = radians(25.0);
+constexpr double kAlphaHigh = radians(35.0);
 
 // Keeps the first impact with alpha in [kAlphaLow, kAlphaHigh].
 class FirstObliqueImpact final : public SaltationObserver {
@@ -128,7 +128,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     // A grain of the scene on a bed sphere of the mean size at alpha = 30
     // degrees, at a typical saltation impact velocity with topspin.
     bed = {0.0, 0.0, 0.5 * scene.bed.mean_diameter};
-    const double alpha = 30.0 * kDegree;
+    const double alpha = radians(30.0);
     const Eigen::Vector2d n(-std::sin(alpha), std::cos(alpha));
     before.position = (r + bed.r) * n;
     before.velocity = {0.25, -0.08};
@@ -292,7 +292,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     ty += 12.0;
   };
   char line[160];
-  std::snprintf(line, sizeof line, "\u03b1 = %.1f\u00b0 (eq. 4)", impact.alpha / kDegree);
+  std::snprintf(line, sizeof line, "\u03b1 = %.1f\u00b0 (eq. 4)", degrees(impact.alpha));
   row(line);
   gap();
   TextStyle head = text;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/angle_histogram.hpp"
 #include "saltbed/clustered_mean.hpp"
 #include "saltbed/flight_model.hpp"
@@ -233,7 +234,7 @@ std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t t
     r.length_se = length.standard_error() / d;
     r.apex_mean = apex.mean() / d;
     r.apex_se = apex.standard_error() / d;
-    r.alpha_mean = alpha.mean() * 180.0 / std::numbers::pi;
+    r.alpha_mean = degrees(alpha.mean());
     results.push_back(std::move(r));
   }
   return results;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/running_stats.hpp"
@@ -159,7 +160,7 @@ void draw_statistics(Canvas& canvas, const FigureContext& context) {
   for (const Collector::Hop& h : collector.hops) {
     length.values.push_back(h.length / d);
     apex.values.push_back(h.apex / d);
-    angle.values.push_back(h.alpha * 180.0 / std::numbers::pi);
+    angle.values.push_back(degrees(h.alpha));
   }
   // Ranges from the ensemble: from 0 (or below, when more than 0.5 % of the
   // values are negative) to a round number above the 99th percentile, so
