@@ -8,12 +8,15 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/impact_description.hpp"
 #include "saltbed/impulse_law.hpp"
 
 namespace saltbed::cli {
@@ -39,8 +42,13 @@ void require_count(const std::vector<double>& values, std::size_t count, const c
   }
 }
 
-nlohmann::json to_json(const Eigen::Vector2d& v) {
-  return nlohmann::json::array({v.x(), v.y()});
+// A row's value: a number, an [x, y] pair or a word.
+nlohmann::ordered_json to_json(const ImpactRow& row) {
+  if (const auto* v = std::get_if<Eigen::Vector2d>(&row.value)) {
+    return nlohmann::ordered_json::array({v->x(), v->y()});
+  }
+  if (const auto* word = std::get_if<std::string_view>(&row.value)) return std::string(*word);
+  return row.number();
 }
 
 void run_collide(const CollideOptions& options) {
@@ -56,19 +64,16 @@ void run_collide(const CollideOptions& options) {
   const Sphere bed{options.bed[0], options.bed[1], options.bed[2]};
 
   const ImpactResult result = resolve_impact(grain, properties, bed, options.impact);
-  const nlohmann::ordered_json document = {{"velocity", to_json(result.velocity_after)},
-                                           {"omega", result.omega_after},
-                                           {"mode", impact_mode_name(result.mode)},
-                                           {"alpha", result.alpha},
-                                           {"normal_impulse", result.normal_impulse},
-                                           {"tangential_impulse", result.tangential_impulse},
-                                           {"normal", to_json(result.normal)},
-                                           {"tangent", to_json(result.tangent)},
-                                           {"contact_point", to_json(result.contact_point)},
-                                           {"v_tau_contact_before", result.v_tau_contact_before},
-                                           {"v_tau_contact_after", result.v_tau_contact_after},
-                                           {"energy_before", result.energy_before},
-                                           {"energy_after", result.energy_after}};
+  // The impact's rows (impact_description.hpp), the same the explorer and
+  // Fig. 7 show; the document prints these, by key, in this order.
+  static constexpr std::string_view kKeys[] = {
+      "velocity",         "omega",         "mode",          "alpha",
+      "normal_impulse",   "tangential_impulse",             "normal",
+      "tangent",          "contact_point", "v_tau_contact_before",
+      "v_tau_contact_after", "energy_before", "energy_after"};
+  const ImpactDescription rows = describe(result, grain);
+  nlohmann::ordered_json document;
+  for (std::string_view key : kKeys) document[std::string(key)] = to_json(rows.at(key));
   std::cout << document.dump(2) << '\n';
 }
 

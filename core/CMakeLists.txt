@@ -24,6 +24,7 @@ add_library(saltbed_core
   src/flight_model.cpp
   src/flight_step.cpp
   src/flow_profile.cpp
+  src/impact_description.cpp
   src/impulse_law.cpp
   src/outline.cpp
   src/random_stream.cpp

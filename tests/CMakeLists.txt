@@ -16,6 +16,7 @@ add_executable(saltbed_tests
   test_drag_law.cpp
   test_flight_model.cpp
   test_flow_profile.cpp
+  test_impact_description.cpp
   test_impulse_law.cpp
   test_outline.cpp
   test_random_stream.cpp

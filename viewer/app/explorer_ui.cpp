@@ -17,6 +17,7 @@
 #include "gl/imgui_canvas.hpp"
 #include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/impact_description.hpp"
 
 namespace saltbed::viewer {
 
@@ -94,6 +95,67 @@ void plot(const char* title, const std::vector<double>& values, const char* unit
   ImGui::PlotHistogram(title, bins.data(), kHistogramBins, 0, overlay, 0.0f, FLT_MAX,
                        ImVec2(ImGui::GetContentRegionAvail().x, 70.0f));
   ImGui::TextDisabled("%.3g ... %.3g %s", lo, hi, unit);
+}
+
+// The rows of one impact in the Collision panel's table. Names, equations
+// and units come from the impact's rows (impact_description.hpp), as the
+// view's box, Fig. 7 and `saltbed collide` have them; lengths are in D,
+// speeds also in u*.
+void impact_rows(const CollisionRecord& c, const BedModelParameters& m, double D, double u) {
+  const ImpactDescription d = describe(c);
+  const auto with_unit = [&](const char* pattern, std::string_view key) {
+    return std::string(pattern) + " " + std::string(d.at(key).unit);
+  };
+  if (c.has_geometry) {
+    const ImpactRow& alpha = d.at("alpha");
+    row((std::string(alpha.label) + " (" + equation_text(alpha) + ")").c_str(), "%.3f deg",
+        degrees(alpha.number()));
+    const ImpactRow& mode = d.at("mode");
+    text_row(std::string(mode.label).c_str(),
+             (std::string(mode.text()) + " (" + equation_text(mode) + ")").c_str());
+    const Eigen::Vector2d& contact = d.at("contact_point").vector();
+    row(std::string(d.at("contact_point").label).c_str(), "(%.3f, %.3f) D", contact.x() / D,
+        contact.y() / D);
+    for (std::string_view key : {"normal", "tangent"}) {
+      const ImpactRow& axis = d.at(key);
+      row(std::string(axis.label).c_str(), "(%.4f, %.4f)", axis.vector().x(), axis.vector().y());
+    }
+  } else {
+    row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, degrees(m.takeoff_angle));
+    row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
+  }
+  // v, |v| in u*, and (with a contact frame) v_n, v_tau and v_tauC, before then after.
+  for (const char* when : {"before", "after"}) {
+    const bool before = std::string_view(when) == "before";
+    const ImpactRow& v = d.at(before ? "velocity_before" : "velocity");
+    row(plain_name(v).c_str(), with_unit("(%.4f, %.4f)", v.key).c_str(), v.vector().x(),
+        v.vector().y());
+    char speed[48];
+    std::snprintf(speed, sizeof speed, "|%s| %s", std::string(v.label).c_str(), when);
+    row(speed, "%.3f u*", v.vector().norm() / u);
+    if (!c.has_geometry) continue;
+    const ImpactRow& v_n = d.at(before ? "v_n_before" : "v_n_after");
+    const ImpactRow& v_tau = d.at(before ? "v_tau_before" : "v_tau_after");
+    row((std::string(v_n.label) + ", " + std::string(v_tau.label) + " " + when).c_str(),
+        with_unit("%.4f, %.4f", v_n.key).c_str(), v_n.number(), v_tau.number());
+    if (before) {
+      const ImpactRow& v_c = d.at("v_tau_contact_before");
+      row(plain_name(v_c).c_str(), with_unit("%.4f", v_c.key).c_str(), v_c.number());
+    }
+  }
+  const ImpactRow& omega = d.at("omega");
+  row((std::string(omega.label) + " before, after").c_str(),
+      with_unit("%.1f, %.1f", omega.key).c_str(), d.at("omega_before").number(),
+      omega.number());
+  if (c.has_geometry) {
+    const ImpactRow& normal = d.at("normal_impulse");
+    const ImpactRow& tangential = d.at("tangential_impulse");
+    row((std::string(normal.label) + ", " + std::string(tangential.label)).c_str(),
+        with_unit("%.3g, %.3g", normal.key).c_str(), normal.number(), tangential.number());
+  }
+  const double energy_before = d.at("energy_before").number();
+  row("energy after/before", "%.4f",
+      energy_before > 0 ? d.at("energy_after").number() / energy_before : 0.0);
 }
 
 }  // namespace
@@ -291,7 +353,6 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
   } else {
     const explorer::ImpactTrack& track = s.history().impacts[*selected];
     const CollisionRecord& c = track.record.collision;
-    const ImpactResult& i = c.impact;
     // The hop's segment: the impact's position is the next hop's take-off.
     const explorer::Segment& segment = s.segment_at(track.position - 1);
     const BedModel model = segment.scene.bed_model.model;
@@ -305,31 +366,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 150.0f);
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
-      if (c.has_geometry) {
-        row("alpha (eq. 4)", "%.3f deg", degrees(i.alpha));
-        text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eq. 10)" : "slip (eq. 11)");
-        row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
-        row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
-        row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
-      } else {
-        const BedModelParameters& m = segment.scene.bed_model;
-        row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, degrees(m.takeoff_angle));
-        row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
-      }
-      row("v before", "(%.4f, %.4f) m/s", c.before.velocity.x(), c.before.velocity.y());
-      row("|v| before", "%.3f u*", c.before.velocity.norm() / u);
-      if (c.has_geometry) {
-        row("v_n, v_tau before", "%.4f, %.4f m/s", i.v_n_before, i.v_tau_before);
-        row("v_tauC before", "%.4f m/s", i.v_tau_contact_before);
-      }
-      row("v after", "(%.4f, %.4f) m/s", i.velocity_after.x(), i.velocity_after.y());
-      row("|v| after", "%.3f u*", i.velocity_after.norm() / u);
-      if (c.has_geometry) row("v_n, v_tau after", "%.4f, %.4f m/s", i.v_n_after, i.v_tau_after);
-      row("omega before, after", "%.1f, %.1f rad/s", c.before.omega, i.omega_after);
-      if (c.has_geometry) {
-        row("I_n, I_tau", "%.3g, %.3g N s", i.normal_impulse, i.tangential_impulse);
-      }
-      row("energy after/before", "%.4f", i.energy_before > 0 ? i.energy_after / i.energy_before : 0.0);
+      impact_rows(c, segment.scene.bed_model, D, u);
       if (c.has_geometry && !has_bed_spheres(model)) {
         // Nino & Garcia, Loukertchenko et al.: the particle the draw implies.
         row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D,

@@ -10,6 +10,7 @@
 
 #include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/impact_description.hpp"
 
 namespace saltbed::explorer {
 
@@ -391,20 +392,30 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   std::vector<std::string> lines;
   lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
                   std::to_string(track.record.hop) + ")");
+  // Symbols and units from the impact's rows (impact_description.hpp), as
+  // the Collision panel and Fig. 7 have them.
+  const ImpactDescription d = describe(c);
   if (c.has_geometry) {
-    lines.push_back(format("\u03b1 = %.2f\u00b0", degrees(i.alpha)) +
-                    (i.mode == ImpactMode::Stick ? ", stick" : ", slip"));
+    const ImpactRow& alpha = d.at("alpha");
+    lines.push_back(std::string(alpha.symbol) + format(" = %.2f\u00b0", degrees(alpha.number())) +
+                    ", " + std::string(d.at("mode").text()));
   } else {
     lines.push_back("fixed take-off " + takeoff_text(segment_of(f, track)) + ", " +
                     std::string(bed_model_citation(model_of(f))));
   }
+  // "v- = (vx, vy) m/s, omega- = w rad/s", before and after.
+  for (const auto& [v_key, omega_key] : {std::pair{"velocity_before", "omega_before"},
+                                         std::pair{"velocity", "omega"}}) {
+    const ImpactRow& v = d.at(v_key);
+    const ImpactRow& omega = d.at(omega_key);
+    char line[160];
+    std::snprintf(line, sizeof line, "%s = (%.4f, %.4f) %s, %s = %.1f %s",
+                  moment_symbol(v).c_str(), v.vector().x(), v.vector().y(),
+                  std::string(v.unit).c_str(), moment_symbol(omega).c_str(), omega.number(),
+                  std::string(omega.unit).c_str());
+    lines.push_back(line);
+  }
   char line[160];
-  std::snprintf(line, sizeof line, "v\u207b = (%.4f, %.4f) m/s, \u03c9\u207b = %.1f rad/s",
-                c.before.velocity.x(), c.before.velocity.y(), c.before.omega);
-  lines.push_back(line);
-  std::snprintf(line, sizeof line, "v\u207a = (%.4f, %.4f) m/s, \u03c9\u207a = %.1f rad/s",
-                i.velocity_after.x(), i.velocity_after.y(), i.omega_after);
-  lines.push_back(line);
   if (implied) {
     std::snprintf(line, sizeof line, "implied bed particle r = %.3f D at x = %.2f D (%s)", r_b,
                   bed.x, model_name(f).c_str());

@@ -24,6 +24,7 @@
 
 #include "saltbed/angles.hpp"
 #include "saltbed/flight_model.hpp"
+#include "saltbed/impact_description.hpp"
 #include "saltbed/impulse_law.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/saltation.hpp"
@@ -291,8 +292,13 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     canvas.page_text({tx + 128.0, ty}, unit, text);
     ty += 12.0;
   };
+  // Symbols, equations and units from the impact's rows
+  // (impact_description.hpp), as the explorer and `saltbed collide` have them.
+  const ImpactDescription d = describe(impact, before);
+  const ImpactRow& alpha = d.at("alpha");
   char line[160];
-  std::snprintf(line, sizeof line, "\u03b1 = %.1f\u00b0 (eq. 4)", degrees(impact.alpha));
+  std::snprintf(line, sizeof line, "%s = %.1f\u00b0 (%s)", std::string(alpha.symbol).c_str(),
+                degrees(alpha.number()), equation_text(alpha).c_str());
   row(line);
   gap();
   TextStyle head = text;
@@ -300,20 +306,30 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   canvas.page_text({tx + 76.0, ty}, "before", [&] { TextStyle h = head; h.align = Align::End; return h; }());
   canvas.page_text({tx + 124.0, ty}, "after", [&] { TextStyle h = head; h.align = Align::End; return h; }());
   ty += 12.0;
-  value_row("v_n", impact.v_n_before, impact.v_n_after, "%.3f", "m/s");
-  value_row("v_\u03c4", impact.v_tau_before, impact.v_tau_after, "%.3f", "m/s");
-  value_row("v_\u03c4C", impact.v_tau_contact_before, impact.v_tau_contact_after, "%.3f", "m/s");
-  value_row("\u03c9", before.omega, impact.omega_after, "%.0f", "rad/s");
+  // Each quantity's row before and after the impact.
+  const auto before_after = [&](std::string_view before_key, std::string_view after_key,
+                                const char* format) {
+    const ImpactRow& b = d.at(before_key);
+    value_row(std::string(b.symbol), b.number(), d.at(after_key).number(), format,
+              std::string(b.unit));
+  };
+  before_after("v_n_before", "v_n_after", "%.3f");
+  before_after("v_tau_before", "v_tau_after", "%.3f");
+  before_after("v_tau_contact_before", "v_tau_contact_after", "%.3f");
+  before_after("omega_before", "omega", "%.0f");
   gap();
   std::snprintf(line, sizeof line, "|v_\u03c4C\u207b / v_n\u207b| = %.2f %s %.2f", ratio,
                 ratio <= stick_limit ? "\u2264" : ">", stick_limit);
   row(line);
-  std::snprintf(line, sizeof line, "= f_s(1+e)/(aJ), eq. 8: %s",
-                std::string(impact_mode_name(impact.mode)).c_str());
+  const ImpactRow& mode = d.at("mode");
+  std::snprintf(line, sizeof line, "= f_s(1+e)/(aJ), eq. 8: %s", std::string(mode.text()).c_str());
   row(line);
-  row(impact.mode == ImpactMode::Stick ? "impulses, eq. 10:" : "impulses, eq. 11:");
-  row("I_n = " + with_minus(scientific(impact.normal_impulse)) + " N s");
-  row("I_\u03c4 = " + with_minus(scientific(impact.tangential_impulse)) + " N s");
+  row("impulses, " + equation_text(mode) + ":");
+  for (std::string_view key : {"normal_impulse", "tangential_impulse"}) {
+    const ImpactRow& impulse = d.at(key);
+    row(std::string(impulse.symbol) + " = " + with_minus(scientific(impulse.number())) + " " +
+        std::string(impulse.unit));
+  }
   gap();
   std::snprintf(line, sizeof line, "e = %.2f, f_k = %.2f, f_s = %.2f", e,
                 scene.collision.kinetic_friction, scene.collision.static_friction);
