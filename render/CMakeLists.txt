@@ -7,6 +7,8 @@ pkg_check_modules(SALTBED_CAIRO REQUIRED IMPORTED_TARGET cairo freetype2)
 add_library(saltbed_render
   src/cairo_canvas.cpp
   src/canvas.cpp
+  src/contact_frame.cpp
+  src/glyphs.cpp
   src/figures.cpp
   src/image_compare.cpp
   src/png_image.cpp

@@ -5,12 +5,17 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/impact_description.hpp"
+#include "saltbed/render/contact_frame.hpp"
+#include "saltbed/render/diameter_transform.hpp"
+#include "saltbed/render/glyphs.hpp"
 
 namespace saltbed::explorer {
 
@@ -73,6 +78,7 @@ struct Frame {
   double u_star;      // m/s
   Rect world;         // D
   double pixels_per_d;
+  render::DiameterTransform in_d;  // metres to D, for the glyphs
 };
 
 BedModel model_of(const Frame& f) { return f.scene.bed_model.model; }
@@ -108,7 +114,7 @@ std::string takeoff_text(const Segment& segment) {
   return text;
 }
 
-Point in_d(const Frame& f, const Eigen::Vector2d& p) { return {p.x() / f.D, p.y() / f.D}; }
+Point in_d(const Frame& f, const Eigen::Vector2d& p) { return f.in_d.point(p); }
 
 // The section track that owns each x: section k from where a grain could
 // first reach its spheres (anchor - r - r_max) to where section k+1 takes
@@ -120,8 +126,8 @@ double take_over_x(const Frame& f, const SectionTrack& track) {
   return (track.anchor_x - reach) / f.D;
 }
 
-void draw_bed(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
-              std::optional<std::size_t> current_section) {
+void draw_bed_sections(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+                       std::optional<std::size_t> current_section) {
   const History& history = f.session.history();
   const BedParameters& bed = f.scene.bed;
   const double mean_r = bed.mean_radius();
@@ -146,12 +152,11 @@ void draw_bed(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
     const auto by_x = [](const Sphere& s, double x) { return s.x < x; };
     auto it = std::lower_bound(track.spheres.begin(), track.spheres.end(), lo, by_x);
     const auto end = std::lower_bound(it, track.spheres.end(), hi, by_x);
-    const bool current = layers.section && current_section == k;
-    for (; it != end; ++it) {
-      const Color fill = radius_color(it->r, mean_r, bed.sigma_r);
-      canvas.circle({it->x / f.D, it->y / f.D}, it->r / f.D, current ? &current_outline : &outline,
-                    &fill);
-    }
+    // Coloured by radius; the section under the grain outlined.
+    render::BedStyle style;
+    style.sphere.outline = layers.section && current_section == k ? current_outline : outline;
+    style.fill_of = [&](const Sphere& s) { return radius_color(s.r, mean_r, bed.sigma_r); };
+    render::draw_bed(canvas, f.in_d, std::span<const Sphere>(it, end), style);
   }
 }
 
@@ -243,44 +248,32 @@ void draw_trajectory(render::Canvas& canvas, const Frame& f, const ViewLayers& l
   }
 }
 
-// A curved arrow around a grain of radius `r` (D) at `centre`: its sweep
-// shows the spin's sense and size.
-void draw_spin(render::Canvas& canvas, const Frame& f, Point centre, double r, double omega,
-               const Color& color, std::string_view label = {}) {
+// A curved arrow from the top of a ring `ring` D outside the grain at
+// `centre` (m): its sweep shows the spin's sense and size.
+void draw_spin_of(render::Canvas& canvas, const Frame& f, const Eigen::Vector2d& centre,
+                  double ring, double omega, const Color& color, std::string_view label = {}) {
   const double full = kFullSweepSpin * f.u_star / f.D;  // rad/s
   const double sweep = std::clamp(omega / full, -1.0, 1.0) * (300.0 / 180.0) * std::numbers::pi;
   if (std::abs(sweep) < 1e-3) return;
-  const double radius = r + 0.12;
   const double start = 0.5 * std::numbers::pi;
-  const Stroke stroke{color, 1.3, {}};
-  constexpr int kSegments = 24;
-  std::vector<Point> arc;
-  for (int k = 0; k <= kSegments; ++k) {
-    const double a = start + sweep * k / kSegments;
-    arc.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
-  }
-  canvas.polyline(arc, stroke);
-  canvas.arrow(arc[kSegments - 1], arc[kSegments], stroke, 6.0);
-  if (!label.empty()) {
-    TextStyle text;
-    text.size = 14.0;
-    text.color = color;
-    text.align = render::Align::Middle;
-    text.baseline = render::Baseline::Bottom;
-    canvas.label(arc[0], label, text, 0.0, -2.0);
-  }
+  render::SpinStyle style;
+  style.stroke = {color, 1.3, {}};
+  style.segments = 24;
+  style.label_at = render::SpinStyle::LabelAt::Start;
+  style.label = {14.0, color, render::Align::Middle, render::Baseline::Bottom, 0.0};
+  style.label_offset = {0.0, -2.0};
+  render::draw_spin(canvas, f.in_d, centre, 0.5 * f.D, ring, start, start + sweep, label, style);
 }
 
-void draw_grain(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
-                const Point& grain, bool at_collision) {
+void draw_cursor_grain(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
+                       const Point& grain, bool at_collision) {
   const TrajectoryStepper& cursor = f.session.cursor();
-  const double r = 0.5;  // D
-  const Stroke outline{palette::kGrain, 1.3, {}};
-  const Color fill = palette::kGrain.with_alpha(0.35);
-  canvas.circle(grain, r, &outline, &fill);
+  render::draw_grain(canvas, f.in_d, cursor.state().position, 0.5 * f.D,
+                     render::grain_style(1.3, 0.35));
   // Right at a collision its after-velocity and after-spin are drawn instead.
   if (at_collision) return;
-  if (layers.spin) draw_spin(canvas, f, grain, r, cursor.state().omega, palette::kGrain);
+  if (layers.spin) draw_spin_of(canvas, f, cursor.state().position, 0.0, cursor.state().omega,
+                                palette::kGrain);
   if (layers.velocity) {
     const Eigen::Vector2d v = cursor.state().velocity / f.u_star * kDiametersPerShearVelocity;
     if (v.norm() > 0.05) {
@@ -296,17 +289,16 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   // A bed sphere struck (sphere beds), the bed particle a level model
   // implies at the grain's centre minus R n, or none (Lee & Hsu).
   const bool implied = c.has_geometry && !has_bed_spheres(model_of(f));
-  const Point bed{c.bed.x / f.D, c.bed.y / f.D};
-  const double r_b = c.bed.r / f.D;
+  const Point bed = f.in_d.centre(c.bed);
+  const double r_b = f.in_d.length(c.bed.r);
   if (!c.has_geometry) {
     // No particle, no normal: the grain takes off where its lowest point
     // reached the impact level.
   } else if (implied) {
     // Dashed and faint: a particle the model draws for this impact only,
     // never part of a bed.
-    const Stroke implied_outline{palette::kContact, 1.5, {6.0, 4.0}};
-    const Color implied_fill = palette::kContact.with_alpha(0.14);
-    canvas.circle(bed, r_b, &implied_outline, &implied_fill);
+    render::draw_sphere(canvas, f.in_d, c.bed,
+                        {{palette::kContact, 1.5, {6.0, 4.0}}, palette::kContact.with_alpha(0.14)});
     if (layers.labels) {
       TextStyle text;
       text.size = 12.0;
@@ -319,19 +311,15 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
                        "implied bed particle (" + model_name(f) + ")", text);
     }
   } else {
-    const Stroke struck_outline{palette::kContact, 1.6, {}};
-    const Color struck_fill = palette::kContact.with_alpha(0.55);
-    canvas.circle(bed, r_b, &struck_outline, &struck_fill);
+    render::draw_sphere(canvas, f.in_d, c.bed,
+                        {{palette::kContact, 1.6, {}}, palette::kContact.with_alpha(0.55)});
   }
-  const Point contact = in_d(f, i.contact_point);
   const Eigen::Vector2d touching_m =
       c.has_geometry ? Eigen::Vector2d(i.contact_point + 0.5 * f.D * i.normal) : c.before.position;
   const Point touching = in_d(f, touching_m);
-  const Stroke ghost{palette::kGrain, 1.0, {3.0, 2.0}};
-  canvas.circle(touching, 0.5, &ghost, nullptr);
-  TextStyle text;
-  text.size = 16.0;
-  text.baseline = render::Baseline::Middle;
+  // A ghost of the grain where it touched.
+  render::draw_grain(canvas, f.in_d, touching_m, 0.5 * f.D,
+                     {{palette::kGrain, 1.0, {3.0, 2.0}}, std::nullopt});
   if (!c.has_geometry && layers.labels) {
     // Under the take-off, in the band, a row below the impact level's label.
     TextStyle takeoff;
@@ -345,46 +333,33 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   }
   if (layers.contact && c.has_geometry) {
     // n and tau at the contact point (Fig. 7), alpha from the vertical at
-    // the bed sphere's centre (eq. 4).
-    // Arrows of 1 D, or of kMinArrowPixels when the view is zoomed out.
-    const double length = std::max(1.0, kMinArrowPixels / f.pixels_per_d);
-    const Stroke n_stroke{palette::kInk, 1.5, {}};
-    const Point n_tip{contact.x + length * i.normal.x(), contact.y + length * i.normal.y()};
-    const Point t_tip{contact.x + length * i.tangent.x(), contact.y + length * i.tangent.y()};
-    canvas.arrow(contact, n_tip, n_stroke, 7.0);
-    canvas.arrow(contact, t_tip, n_stroke, 7.0);
-    canvas.label(n_tip, "n", text, 4.0, 0.0);
-    canvas.label(t_tip, "\u03c4", text, 4.0, 0.0);
-    const Stroke vertical{palette::kInk.with_alpha(0.6), 0.8, {3.0, 2.0}};
-    canvas.line(bed, {bed.x, bed.y + r_b + 0.35}, vertical);
-    const double alpha_deg = degrees(i.alpha);
-    canvas.arc(bed, std::max(0.7 * r_b, 0.5 * kMinArrowPixels / f.pixels_per_d), 0.5 * std::numbers::pi, 0.5 * std::numbers::pi + i.alpha,
-               {palette::kInk, 1.1, {}}, format("\u03b1 = %.1f\u00b0", alpha_deg), 13.0);
-    canvas.marker(contact, 7.0, palette::kContact);
-    canvas.marker(contact, 2.5, palette::kInk);
+    // the bed sphere's centre (eq. 4): arrows of 1 D, or of kMinArrowPixels
+    // when the view is zoomed out, the angle drawn over them.
+    render::ContactFrameStyle frame;
+    frame.arrow_length = std::max(1.0, kMinArrowPixels / f.pixels_per_d);
+    frame.arc_min_radius = 0.5 * kMinArrowPixels / f.pixels_per_d;
+    render::draw_contact_frame(canvas, f.in_d, render::contact_geometry(i, c.bed, touching_m),
+                               frame);
   }
   if (layers.velocity) {
-    const double s = kDiametersPerShearVelocity / f.u_star;
-    const Eigen::Vector2d before = c.before.velocity * s;
-    const Eigen::Vector2d after = i.velocity_after * s;
-    const Stroke in_stroke{palette::kPath, 1.6, {}};
-    const Stroke out_stroke{palette::kHighlight, 1.8, {}};
-    const Point from{touching.x - before.x(), touching.y - before.y()};
-    const Point to{touching.x + after.x(), touching.y + after.y()};
-    canvas.arrow(from, touching, in_stroke, 7.0);
-    canvas.arrow(touching, to, out_stroke, 7.0);
-    // Labels near the grain, where the arrows are in view at any zoom.
-    const double near = std::max(1.2, kMinArrowPixels / f.pixels_per_d);
-    const Eigen::Vector2d d_in = before.normalized() * near, d_out = after.normalized() * near;
-    text.color = palette::kPath;
-    canvas.label({touching.x - d_in.x(), touching.y - d_in.y()}, "v\u207b", text, -4.0, -10.0);
-    text.color = palette::kHighlight;
-    canvas.label({touching.x + d_out.x(), touching.y + d_out.y()}, "v\u207a", text, 2.0, -10.0);
+    // In u* per D; labelled near the grain, where the arrows are in view at
+    // any zoom.
+    render::VelocityArrowsStyle velocity;
+    velocity.diameters_per_mps = kDiametersPerShearVelocity / f.u_star;
+    velocity.before = {palette::kPath, 1.6, {}};
+    velocity.after = {palette::kHighlight, 1.8, {}};
+    velocity.before_label = {16.0, palette::kPath, render::Align::Start, render::Baseline::Middle, 0.0};
+    velocity.after_label = {16.0, palette::kHighlight, render::Align::Start,
+                            render::Baseline::Middle, 0.0};
+    velocity.before_offset = {-4.0, -10.0};
+    velocity.after_offset = {2.0, -10.0};
+    velocity.label_distance = std::max(1.2, kMinArrowPixels / f.pixels_per_d);
+    render::draw_velocity_arrows(canvas, f.in_d, touching_m, c.before.velocity, i.velocity_after,
+                                 velocity);
   }
   if (layers.spin) {
-    draw_spin(canvas, f, touching, 0.5 + 0.2, c.before.omega, palette::kPath, "\u03c9\u207b");
-    draw_spin(canvas, f, touching, 0.5 + 0.45, i.omega_after, palette::kHighlight,
-              "\u03c9\u207a");
+    draw_spin_of(canvas, f, touching_m, 0.2, c.before.omega, palette::kPath, "\u03c9\u207b");
+    draw_spin_of(canvas, f, touching_m, 0.45, i.omega_after, palette::kHighlight, "\u03c9\u207a");
   }
   if (!layers.labels) return;
   // The collision's numbers in a box at the top left of the page.
@@ -540,8 +515,13 @@ void draw_model_caption(render::Canvas& canvas, const Frame& f) {
 void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session& session,
                         const Camera& camera, const ViewLayers& layers) {
   const Segment& segment = session.segment_at(session.position());
-  const Frame f{session, segment.scene, segment.scene.particle.diameter,
-                segment.model.shear_velocity(), camera.world(page), camera.pixels_per_diameter};
+  const Frame f{session,
+                segment.scene,
+                segment.scene.particle.diameter,
+                segment.model.shear_velocity(),
+                camera.world(page),
+                camera.pixels_per_diameter,
+                render::DiameterTransform(segment.scene.particle.diameter)};
   canvas.set_transform(camera.transform(page));
   canvas.push_clip(page);
   const bool spheres = has_bed_spheres(model_of(f));
@@ -566,7 +546,7 @@ void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session&
       }
     }
   }
-  if (layers.bed && spheres) draw_bed(canvas, f, layers, current_section);
+  if (layers.bed && spheres) draw_bed_sections(canvas, f, layers, current_section);
   if (layers.section && current_section) {
     draw_section_marks(canvas, f, history.sections[*current_section]);
   }
@@ -578,7 +558,7 @@ void draw_explorer_view(render::Canvas& canvas, const Rect& page, const Session&
   const std::optional<std::size_t> selected = session.selected_impact();
   const bool at_collision =
       selected && history.impacts[*selected].position == session.position();
-  draw_grain(canvas, f, layers, grain, at_collision);
+  draw_cursor_grain(canvas, f, layers, grain, at_collision);
   if (layers.labels) {
     draw_scale(canvas, f);
     if (model_of(f) != BedModel::Kharlamov) draw_model_caption(canvas, f);

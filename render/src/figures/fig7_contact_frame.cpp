@@ -26,7 +26,10 @@
 #include "saltbed/flight_model.hpp"
 #include "saltbed/impact_description.hpp"
 #include "saltbed/impulse_law.hpp"
+#include "saltbed/render/contact_frame.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/render/glyphs.hpp"
 #include "saltbed/saltation.hpp"
 
 namespace saltbed::render {
@@ -75,24 +78,6 @@ std::string with_minus(const std::string& s) {
   return out;
 }
 
-// A curved arrow around `centre` from angle `from` to `to` (rad, world),
-// its head at `to`: the sense of a spin.
-void spin_arrow(Canvas& canvas, Point centre, double radius, double from, double to,
-                const Stroke& stroke, const std::string& label) {
-  const double head = 0.18 * (to > from ? 1.0 : -1.0);  // rad of arc under the head
-  canvas.arc(centre, radius, from, to - head, stroke);
-  canvas.arrow({centre.x + radius * std::cos(to - head), centre.y + radius * std::sin(to - head)},
-               {centre.x + radius * std::cos(to), centre.y + radius * std::sin(to)}, stroke, 6.0);
-  const double middle = 0.5 * (from + to);
-  TextStyle style;
-  style.size = 9.0;
-  style.color = stroke.color;
-  style.align = Align::Middle;
-  style.baseline = Baseline::Middle;
-  const Point at{centre.x + radius * std::cos(middle), centre.y + radius * std::sin(middle)};
-  canvas.label(at, label, style, 9.0 * std::cos(middle), -9.0 * std::sin(middle));
-}
-
 }  // namespace
 
 void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
@@ -138,13 +123,13 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     source = "chosen state: \u03b1 = 30\u00b0, v\u207b = (0.25, \u22120.08) m/s, \u03c9\u207b = \u221260 rad/s";
   }
 
-  // In units of D.
-  const auto u = [D](const Eigen::Vector2d& p) { return Point{p.x() / D, p.y() / D}; };
-  const Point B{bed.x / D, bed.y / D};
-  const double rb = bed.r / D;
-  const double rr = r / D;
-  const Point G = u(before.position);
-  const Point C = u(impact.contact_point);
+  // In units of D, for the extent of the drawing; the glyphs take metres.
+  const DiameterTransform in_d(D);
+  const Point B = in_d.centre(bed);
+  const double rb = in_d.length(bed.r);
+  const double rr = in_d.length(r);
+  const Point G = in_d.point(before.position);
+  const Point C = in_d.point(impact.contact_point);
   const Eigen::Vector2d n = impact.normal;
   const Eigen::Vector2d tau = impact.tangent;
   // Velocities drawn at the grain centre, 1 D per 0.25 m/s: v- ends at the
@@ -170,47 +155,39 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   double y1 = std::max({G.y + rr, v_in.y, v_out.y, n_tip.y, B.y + 1.5 * (rb + rr)}) + 0.3;
   canvas.set_transform(Transform({x0, y0, x1, y1}, area, true));
 
-  // The two spheres.
-  const Stroke bed_outline{palette::kBed, 1.0, {}};
-  canvas.circle(B, rb, &bed_outline, &palette::kBedFill);
-  const Stroke grain_outline{palette::kGrain, 1.2, {}};
-  const Color grain_fill = palette::kGrain.with_alpha(0.25);
-  canvas.circle(G, rr, &grain_outline, &grain_fill);
+  // The two spheres and their centres.
+  draw_sphere(canvas, in_d, bed, {{palette::kBed, 1.0, {}}, palette::kBedFill});
+  draw_grain(canvas, in_d, before.position, r, grain_style(1.2, 0.25));
   canvas.marker(B, 3.0, palette::kInk);
   canvas.marker(G, 3.0, palette::kInk);
+
+  // The contact frame: the vertical through the bed centre, the centre
+  // line B-G and alpha between them (eq. 4: alpha = atan2(x_b - x, y - y_b),
+  // the angle of n from the vertical, positive with the bed sphere
+  // downstream); the contact plane upstream of C only (downstream it lies
+  // under the tau arrow); n and tau from C, labelled on the tau side.
+  ContactFrameStyle frame;
+  frame.arrow_length = kUnit;
+  frame.arrow = {palette::kSection, 1.5, {}};
+  frame.arrow_label = {10.0, palette::kSection, Align::Middle, Baseline::Middle, 0.0};
+  frame.n_label_at = ContactFrameStyle::NLabelAt::Middle;
+  frame.label_offset = {0.0, 0.0};
+  frame.label_tau_gap = 9.0;
+  frame.vertical_to = ContactFrameStyle::VerticalTo::AboveGrainCentre;
+  frame.vertical = {palette::kInk, 0.7, {4.0, 2.5}};
+  frame.arc_radius = 0.64;
+  frame.arc = {palette::kInk, 0.9, {}};
+  frame.arc_label_value = false;
+  frame.arc_label_size = 10.0;
+  frame.angle_over_arrows = false;
+  frame.centre_line = Stroke{palette::kInk, 0.9, {}};
+  frame.contact_plane = Stroke{palette::kInk, 0.6, {1.5, 2.0}};
+  frame.contact_markers = {{5.0, palette::kContact}};
+  draw_contact_frame(canvas, in_d, contact_geometry(impact, bed, before.position), frame);
 
   TextStyle label;
   label.size = 9.0;
   label.baseline = Baseline::Middle;
-  // The vertical through the bed centre, the centre line B-G and alpha
-  // between them (eq. 4: alpha = atan2(x_b - x, y - y_b), the angle of n
-  // from the vertical, positive with the bed sphere downstream).
-  const Stroke vertical{palette::kInk, 0.7, {4.0, 2.5}};
-  const double vertical_top = G.y + 0.35;
-  canvas.line(B, {B.x, vertical_top}, vertical);
-  const Stroke centre_line{palette::kInk, 0.9, {}};
-  canvas.line(B, G, centre_line);
-  const double up = 0.5 * std::numbers::pi;
-  const Stroke angle{palette::kInk, 0.9, {}};
-  canvas.arc(B, 0.32 * rb / 0.5, up, up + impact.alpha, angle, "\u03b1", 10.0);
-  // The tangent line through C, the contact plane (upstream of C only:
-  // downstream it lies under the tau arrow).
-  const Stroke plane{palette::kInk, 0.6, {1.5, 2.0}};
-  canvas.line({C.x - 0.9 * tau.x(), C.y - 0.9 * tau.y()}, C, plane);
-
-  // n and tau from C.
-  const Stroke frame{palette::kSection, 1.5, {}};
-  canvas.arrow(C, n_tip, frame, 7.0);
-  canvas.arrow(C, tau_tip, frame, 7.0);
-  TextStyle frame_label = label;
-  frame_label.color = palette::kSection;
-  frame_label.size = 10.0;
-  frame_label.align = Align::Middle;
-  // n beside its arrow on the tau side; tau past its tip.
-  const Point n_mid{0.5 * (C.x + n_tip.x), 0.5 * (C.y + n_tip.y)};
-  canvas.label(n_mid, "n", frame_label, 9.0 * tau.x(), -9.0 * tau.y());
-  canvas.label(tau_tip, "\u03c4", frame_label, 9.0 * tau.x(), -9.0 * tau.y());
-  canvas.marker(C, 5.0, palette::kContact);
   // C below the contact point, between the centre line and the tangent.
   const Eigen::Vector2d c_dir = Eigen::Vector2d(-n.x() - 0.7 * tau.x(), n.y() + 0.7 * tau.y()).normalized();
   TextStyle c_label = label;
@@ -223,35 +200,27 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   canvas.label(B, "bed sphere", centre_label, 0.0, 9.0);
   canvas.label({G.x - 0.45 * rr, G.y + 0.5 * rr}, "grain", centre_label);
 
-  // The velocities at the grain centre.
-  const Stroke v_before{palette::kPath, 1.4, {}};
-  const Stroke v_after{palette::kHighlight, 1.4, {}};
-  canvas.arrow(v_in, G, v_before, 7.0);
-  canvas.arrow(G, v_out, v_after, 7.0);
-  TextStyle v_label = label;
-  v_label.color = palette::kPath;
-  v_label.align = Align::End;
-  canvas.label(v_in, "v\u207b", v_label, -3.0, 0.0);
-  v_label.color = palette::kHighlight;
-  v_label.align = Align::Start;
-  canvas.label(v_out, "v\u207a", v_label, 3.0, 0.0);
+  // The velocities at the grain centre, 1 D per 0.25 m/s (the style's
+  // default), labelled at their far ends.
+  draw_velocity_arrows(canvas, in_d, before.position, before.velocity, impact.velocity_after,
+                       VelocityArrowsStyle{});
 
   // The spin before and after as curved arrows around the grain, on the
   // upstream-lower and the upper side, away from the velocity arrows; the
   // arc shows the sense (counterclockwise positive), the text the value.
-  const double spin_radius = rr + 0.12;
-  const Stroke spin_before{palette::kPath, 1.1, {}};
-  const Stroke spin_after{palette::kHighlight, 1.1, {}};
   const double pi = std::numbers::pi;
+  SpinStyle spin;
   if (before.omega != 0.0) {
     const bool ccw = before.omega > 0.0;
-    spin_arrow(canvas, G, spin_radius, ccw ? 1.05 * pi : 1.45 * pi, ccw ? 1.45 * pi : 1.05 * pi,
-               spin_before, "\u03c9\u207b");
+    spin.stroke = {palette::kPath, 1.1, {}};
+    draw_spin(canvas, in_d, before.position, r, 0.0, ccw ? 1.05 * pi : 1.45 * pi,
+              ccw ? 1.45 * pi : 1.05 * pi, "\u03c9\u207b", spin);
   }
   if (impact.omega_after != 0.0) {
     const bool ccw = impact.omega_after > 0.0;
-    spin_arrow(canvas, G, spin_radius, ccw ? 0.45 * pi : 0.8 * pi, ccw ? 0.8 * pi : 0.45 * pi,
-               spin_after, "\u03c9\u207a");
+    spin.stroke = {palette::kHighlight, 1.1, {}};
+    draw_spin(canvas, in_d, before.position, r, 0.0, ccw ? 0.45 * pi : 0.8 * pi,
+              ccw ? 0.8 * pi : 0.45 * pi, "\u03c9\u207a", spin);
   }
 
   // The numbers of the impact.
