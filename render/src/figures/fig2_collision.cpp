@@ -21,7 +21,10 @@
 #include "saltbed/angles.hpp"
 #include "saltbed/collision.hpp"
 #include "saltbed/path.hpp"
+#include "saltbed/render/contact_frame.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/render/glyphs.hpp"
 #include "saltbed/saltation.hpp"
 
 namespace saltbed::render {
@@ -57,29 +60,28 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   const CollisionRecord& record = *found;
   const SectionSnapshot& section = record.section;
 
-  // In units of D from here on.
-  const auto u = [D](const Eigen::Vector2d& p) { return Point{p.x() / D, p.y() / D}; };
-  const double rr = r / D;
-  const Point hit = u(record.before.position);
-  const Point bed_centre{record.bed.x / D, record.bed.y / D};
-  const Point contact = u(record.impact.contact_point);
-  const double trigger = trigger_height / D;
-  const double seg_lo = section.start_segment.lo / D;
-  const double seg_hi = section.start_segment.hi / D;
-  const double anchor = section.anchor_x / D;
+  // In units of D from here on; the glyphs take metres.
+  const DiameterTransform in_d(D);
+  const double rr = in_d.length(r);
+  const Point hit = in_d.point(record.before.position);
+  const Point contact = in_d.point(record.impact.contact_point);
+  const double trigger = in_d.length(trigger_height);
+  const double seg_lo = in_d.length(section.start_segment.lo);
+  const double seg_hi = in_d.length(section.start_segment.hi);
+  const double anchor = in_d.length(section.anchor_x);
 
   // The world: from upstream of the start segment to past the contact,
   // from a strip under the bed (for the labels of l and the mean level) to
   // above the start; widened to the plot's aspect so that equal scales
   // leave no margin unshaded.
   double bed_bottom = 0.0;
-  for (const Sphere& s : section.spheres) bed_bottom = std::min(bed_bottom, (s.y - s.r) / D);
+  for (const Sphere& s : section.spheres) bed_bottom = std::min(bed_bottom, in_d.length(s.y - s.r));
   const double y_strip = bed_bottom - 0.25;  // the dimension line of the strip
   const Rect area = plot_area(canvas, 40.0, 12.0, 26.0, 88.0);  // legends below the axes
-  double x0 = std::floor(std::min(seg_lo, start.x() / D) - 1.0);
+  double x0 = std::floor(std::min(seg_lo, in_d.length(start.x())) - 1.0);
   double x1 = std::ceil(hit.x + 3.0);
   const double y0 = y_strip - 0.8;
-  double y1 = start.y() / D + rr + 0.4;
+  double y1 = in_d.length(start.y()) + rr + 0.4;
   const double aspect = area.width() / area.height();
   if ((x1 - x0) / (y1 - y0) > aspect) {
     y1 = y0 + (x1 - x0) / aspect;
@@ -104,18 +106,15 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   // The section's spheres, the first one (placed uniformly on l) outlined,
   // the one struck highlighted.
   const Stroke outline{palette::kBed, 0.8, {}};
-  for (const Sphere& s : section.spheres) {
-    canvas.circle({s.x / D, s.y / D}, s.r / D, &outline, &palette::kBedFill);
-  }
+  draw_bed(canvas, in_d, section.spheres, {{outline, palette::kBedFill}, {}});
   const Stroke first_outline{palette::kHighlight, 1.3, {}};
   if (!section.spheres.empty()) {
-    const Sphere& s = section.spheres.front();
-    canvas.circle({s.x / D, s.y / D}, s.r / D, &first_outline, nullptr);
+    draw_sphere(canvas, in_d, section.spheres.front(), {first_outline, std::nullopt});
   }
   const Stroke struck_outline{palette::kContact, 1.2, {}};
   const Color struck_fill = palette::kContact.with_alpha(0.45);
-  canvas.circle(bed_centre, record.bed.r / D, &struck_outline, &struck_fill);
-  for (const Sphere& s : section.spheres) canvas.marker({s.x / D, s.y / D}, 1.8, palette::kInk);
+  draw_sphere(canvas, in_d, record.bed, {struck_outline, struck_fill});
+  draw_sphere_centres(canvas, in_d, section.spheres, 1.8, palette::kInk);
 
   // The start segment l as a bracket on the mean level; for the stationary
   // start also the warm-up from its end to the anchor (the grain's x when
@@ -128,7 +127,7 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   const Stroke guide{palette::kInk, 0.6, {1.5, 2.0}};
   const double seg_mid = 0.5 * (seg_lo + seg_hi);
   canvas.line({seg_mid, -tick}, {seg_mid, y_strip}, guide);
-  const Point trigger_centre = u(path.position(record.trigger_time));
+  const Point trigger_centre = in_d.point(path.position(record.trigger_time));
   canvas.line({anchor, trigger_centre.y}, {anchor, y_strip}, guide);
   TextStyle note;
   note.size = 8.0;
@@ -144,40 +143,46 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
     canvas.arrow({mid, y_strip}, {seg_hi, y_strip}, dimension, 4.0);
     canvas.arrow({mid, y_strip}, {anchor, y_strip}, dimension, 4.0);
     std::snprintf(text, sizeof text, "warm-up %.0f D (stationary start)",
-                  setup.section().warmup_diameters * scene.bed.mean_diameter / D);
+                  in_d.length(setup.section().warmup_diameters * scene.bed.mean_diameter));
     canvas.label({mid, y_strip}, text, strip, 0.0, 2.0);
   }
 
   // The path of the centre from the start to the contact, the grain where
   // the trigger fired (its lowest point on the trigger height) and a few
   // positions between, then the grain at the contact.
-  std::vector<Point> centre_path;
+  std::vector<Point> centre_path;  // m
   constexpr int kSamples = 80;
   for (int k = 0; k <= kSamples; ++k) {
-    centre_path.push_back(u(path.position(record.time * k / kSamples)));
+    const Eigen::Vector2d p = path.position(record.time * k / kSamples);
+    centre_path.push_back({p.x(), p.y()});
   }
   const Stroke path_stroke{palette::kPath, 1.2, {}};
-  canvas.polyline(centre_path, path_stroke);
-  const Stroke ghost{palette::kGrain.with_alpha(0.6), 0.7, {2.5, 1.5}};
+  draw_path(canvas, in_d, centre_path, path_stroke);
+  const DiscStyle ghost{{palette::kGrain.with_alpha(0.6), 0.7, {2.5, 1.5}}, std::nullopt};
   constexpr int kGhosts = 4;
   for (int k = 0; k < kGhosts; ++k) {
     const double t =
         record.trigger_time + (record.time - record.trigger_time) * k / static_cast<double>(kGhosts);
-    const Point p = u(path.position(t));
-    canvas.circle(p, rr, &ghost, nullptr);
-    canvas.marker(p, 2.2, palette::kPath);
+    draw_grain(canvas, in_d, path.position(t), r, ghost);
+    canvas.marker(in_d.point(path.position(t)), 2.2, palette::kPath);
   }
   canvas.marker({trigger_centre.x, trigger_centre.y - rr}, 3.5, palette::kSection);
   const Stroke grain_outline{palette::kGrain, 1.2, {}};
   const Color grain_fill = palette::kGrain.with_alpha(0.35);
-  canvas.circle(hit, rr, &grain_outline, &grain_fill);
+  draw_grain(canvas, in_d, record.before.position, r, {grain_outline, grain_fill});
 
-  // The centre line (bed centre to grain centre, through C), the contact
-  // point and the direction of the velocity just before the impact.
+  // Of the contact frame only the centre line (bed centre to grain centre,
+  // through C), the grain centre and the contact point; then the direction
+  // of the velocity just before the impact.
   const Stroke centre_line{palette::kInk, 0.9, {}};
-  canvas.line(bed_centre, hit, centre_line);
-  canvas.marker(hit, 2.6, palette::kInk);
-  canvas.marker(contact, 4.0, palette::kInk);
+  ContactFrameStyle frame;
+  frame.arrows = false;
+  frame.angle = false;
+  frame.centre_line = centre_line;
+  frame.grain_marker = ContactFrameStyle::Marker{2.6, palette::kInk};
+  frame.contact_markers = {{4.0, palette::kInk}};
+  draw_contact_frame(canvas, in_d, contact_geometry(record.impact, record.bed, record.before.position),
+                     frame);
   const Eigen::Vector2d v = record.before.velocity;
   const Eigen::Vector2d dir = v.normalized();
   // The arrow ends at the centre, coming in along the path's tangent (it

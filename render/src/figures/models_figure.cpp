@@ -20,6 +20,7 @@
 #include "saltbed/clustered_mean.hpp"
 #include "saltbed/flight_model.hpp"
 #include "saltbed/parallel.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
@@ -228,12 +229,13 @@ std::vector<ModelResult> run_model_ensembles(const Scene& scene, std::uint64_t t
     }
     r.alpha_edges = std::move(histogram.edges_degrees);
     if (has_contact_geometry(r.model)) r.alpha_counts = std::move(histogram.counts);
-    const double d = copy.particle.diameter;
+    // Lengths in D, as the panels draw them.
+    const DiameterTransform in_d(copy.particle.diameter);
     r.hops = length.count();
-    r.length_mean = length.mean() / d;
-    r.length_se = length.standard_error() / d;
-    r.apex_mean = apex.mean() / d;
-    r.apex_se = apex.standard_error() / d;
+    r.length_mean = in_d.length(length.mean());
+    r.length_se = in_d.length(length.standard_error());
+    r.apex_mean = in_d.length(apex.mean());
+    r.apex_se = in_d.length(apex.standard_error());
     r.alpha_mean = degrees(alpha.mean());
     results.push_back(std::move(r));
   }

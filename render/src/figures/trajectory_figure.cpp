@@ -23,7 +23,9 @@
 #include <vector>
 
 #include "saltbed/flight_model.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/render/glyphs.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/section.hpp"
 
@@ -104,7 +106,8 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
     failure = e.what();  // drawn as far as it went, the reason written
   }
   const double D = scene.particle.diameter;
-  const double rr = setup.grain().radius / D;
+  const DiameterTransform in_d(D);  // the figure is drawn in D
+  const double rr = in_d.length(setup.grain().radius);
 
   char text[200];
   std::snprintf(text, sizeof text,
@@ -138,14 +141,14 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   double x_lo = 1e300, x_hi = -1e300;
   for (const HopPath& hop : collector.hops) {
     for (const Point& p : hop.points) {
-      x_lo = std::min(x_lo, p.x / D);
-      x_hi = std::max(x_hi, p.x / D);
+      x_lo = std::min(x_lo, in_d.length(p.x));
+      x_hi = std::max(x_hi, in_d.length(p.x));
     }
   }
   double cut = 0.5 * (x_lo + x_hi);
   double best = 1e300;
   for (const ImpactRecord& impact : collector.impacts) {
-    const double x = impact.collision.before.position.x() / D;
+    const double x = in_d.length(impact.collision.before.position.x());
     if (std::abs(x - 0.5 * (x_lo + x_hi)) < best) {
       best = std::abs(x - 0.5 * (x_lo + x_hi));
       cut = x;
@@ -162,7 +165,8 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
     double top = 1.5;  // at least the bed
     for (const HopPath& hop : collector.hops) {
       for (const Point& p : hop.points) {
-        if (p.x / D >= strip.x0 && p.x / D <= strip.x1) top = std::max(top, p.y / D);
+        const Point q = in_d.point(p.x, p.y);
+        if (q.x >= strip.x0 && q.x <= strip.x1) top = std::max(top, q.y);
       }
     }
     strip.y1 = top + rr + 0.9;  // room for the hop numbers over the apexes
@@ -185,6 +189,9 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   hop_label.size = 7.5;
   hop_label.align = Align::Middle;
   hop_label.baseline = Baseline::Bottom;
+  std::vector<Sphere> bed;
+  bed.reserve(collector.spheres.size());
+  for (const auto& [x, s] : collector.spheres) bed.push_back(s);
   double page_y = top_margin;
   Rect last_page;
   for (int row = 0; row < 2; ++row) {
@@ -195,34 +202,26 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
     canvas.set_transform(Transform({strip.x0, strip.y0, strip.x1, strip.y1}, area, true));
     canvas.push_clip(area);
     canvas.line({strip.x0, 0.0}, {strip.x1, 0.0}, mean_level);
-    for (const auto& [x, s] : collector.spheres) {
-      if (s.x / D < strip.x0 - 2.0 || s.x / D > strip.x1 + 2.0) continue;
-      canvas.circle({s.x / D, s.y / D}, s.r / D, &outline, &palette::kBedFill);
-    }
+    // The bed spheres within 2 D of the strip.
+    draw_bed(canvas, in_d, bed, {{outline, palette::kBedFill}, {}, strip.x0 - 2.0, strip.x1 + 2.0});
     // The spheres struck, then the path over them, the grain at each
     // impact touching the sphere it struck, the contact points.
     for (const ImpactRecord& impact : collector.impacts) {
-      const Sphere& s = impact.collision.bed;
-      canvas.circle({s.x / D, s.y / D}, s.r / D, &struck_outline, &struck_fill);
+      draw_sphere(canvas, in_d, impact.collision.bed, {struck_outline, struck_fill});
     }
-    for (const HopPath& hop : collector.hops) {
-      std::vector<Point> points;
-      points.reserve(hop.points.size());
-      for (const Point& p : hop.points) points.push_back({p.x / D, p.y / D});
-      canvas.polyline(points, path_stroke);
+    for (const HopPath& hop : collector.hops) draw_path(canvas, in_d, hop.points, path_stroke);
+    for (const ImpactRecord& impact : collector.impacts) {
+      draw_grain(canvas, in_d, impact.collision.before.position, setup.grain().radius,
+                 {grain_outline, grain_fill});
     }
     for (const ImpactRecord& impact : collector.impacts) {
-      const Eigen::Vector2d g = impact.collision.before.position / D;
-      canvas.circle({g.x(), g.y()}, rr, &grain_outline, &grain_fill);
-    }
-    for (const ImpactRecord& impact : collector.impacts) {
-      const Eigen::Vector2d c = impact.collision.impact.contact_point / D;
-      canvas.marker({c.x(), c.y()}, 3.5, palette::kContact);
-      canvas.marker({c.x(), c.y()}, 1.4, palette::kInk);
+      const Point c = in_d.point(impact.collision.impact.contact_point);
+      canvas.marker(c, 3.5, palette::kContact);
+      canvas.marker(c, 1.4, palette::kInk);
     }
     // The apex of each hop, with the hop's number above it.
     for (std::size_t k = 0; k < collector.hops.size(); ++k) {
-      const Point apex{collector.hops[k].apex.x / D, collector.hops[k].apex.y / D};
+      const Point apex = in_d.point(collector.hops[k].apex.x, collector.hops[k].apex.y);
       canvas.marker(apex, 4.0, palette::kHighlight);
       canvas.label(apex, std::to_string(k), hop_label, 0.0, -3.5);
     }
