@@ -142,6 +142,13 @@ void BedGenerator::commit(const Sphere& sphere) {
   last_committed_x_ = sphere.x;
 }
 
+std::optional<double> eq2_touching_x(const Sphere& previous, double radius, double y) {
+  const double reach = radius + previous.r;
+  const double dy = y - previous.y;
+  if (std::abs(dy) > reach) return std::nullopt;
+  return previous.x + std::sqrt(reach * reach - dy * dy);
+}
+
 int BedGenerator::test(Sphere& candidate) {
   auto reject = [this](Rejection reason) {
     last_rejection_ = static_cast<int>(reason);
@@ -150,11 +157,9 @@ int BedGenerator::test(Sphere& candidate) {
   if (!(candidate.r > 0.0)) return reject(Rejection::NonPositiveRadius);
 
   // Eq. 2: the new sphere touches the previous one, downstream of it.
-  const Sphere& previous = window_.back().sphere;
-  const double reach = candidate.r + previous.r;
-  const double dy = candidate.y - previous.y;
-  if (std::abs(dy) > reach) return reject(Rejection::Unreachable);
-  candidate.x = previous.x + std::sqrt(reach * reach - dy * dy);
+  const std::optional<double> x = eq2_touching_x(window_.back().sphere, candidate.r, candidate.y);
+  if (!x) return reject(Rejection::Unreachable);
+  candidate.x = *x;
 
   // Fig. 5a, generalised from sphere i-2 to every sphere it can reach: no
   // overlap (sphere i-1 is touched exactly, by construction).

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "saltbed/bed_parameters.hpp"
@@ -29,6 +30,13 @@ inline constexpr std::size_t kBedLookahead = 12;
 // Dead-end successors a pending sphere may have before it is withdrawn too:
 // a state whose successors keep ending in dead ends is itself one.
 inline constexpr std::uint64_t kDeadEndsBeforeWithdrawingParent = 4;
+
+// Eq. 2: the centroid x of a sphere of radius `radius` at elevation `y`
+// that touches `previous` on its downstream side, x_prev +
+// sqrt((r + r_prev)^2 - (y - y_prev)^2); none when it cannot reach it
+// (|y - y_prev| > r + r_prev). The generator places every draw by it, and
+// Fig. 5 its rejected draws.
+std::optional<double> eq2_touching_x(const Sphere& previous, double radius, double y);
 
 class BedGenerator {
  public:

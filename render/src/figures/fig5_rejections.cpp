@@ -42,16 +42,15 @@ struct Case {
   bool candidate_hidden = false;  // (d): sphere i itself is the one unseen
 };
 
-// Sphere i drawn from a normal pair and placed by eq. 2 touching `previous`,
-// exactly as the generator does; none when it cannot touch it.
+// Sphere i drawn from a normal pair and placed touching `previous` by the
+// generator's eq. 2 (eq2_touching_x); none when it cannot touch it.
 std::optional<Sphere> place(const BedParameters& bed, const Sphere& previous, double z_r,
                             double z_y) {
   Sphere s{previous.x, bed.elevation_sd() * z_y, bed.mean_radius() + bed.radius_sd() * z_r};
   if (!(s.r > 0.0)) return std::nullopt;
-  const double reach = s.r + previous.r;
-  const double dy = s.y - previous.y;
-  if (std::abs(dy) > reach) return std::nullopt;
-  s.x = previous.x + std::sqrt(reach * reach - dy * dy);
+  const std::optional<double> x = eq2_touching_x(previous, s.r, s.y);
+  if (!x) return std::nullopt;
+  s.x = *x;
   return s;
 }
 
