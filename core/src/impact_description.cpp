@@ -56,9 +56,11 @@ namespace {
 using Moment = ImpactMoment;
 
 // The rows every impact has, with or without contact geometry.
-void add_motion_rows(std::vector<ImpactRow>& rows, const ImpactResult& i, const GrainState& before) {
+void add_motion_rows(std::vector<ImpactRow>& rows, const ImpactResult& i,
+                     const GrainState& before) {
   // v+ and omega+ from the impulses (eq. 9).
-  rows.push_back({"velocity_before", "v", "v", Moment::Before, std::nullopt, "m/s", before.velocity});
+  rows.push_back(
+      {"velocity_before", "v", "v", Moment::Before, std::nullopt, "m/s", before.velocity});
   rows.push_back({"velocity", "v", "v", Moment::After, 9, "m/s", i.velocity_after});
   rows.push_back({"omega_before", "omega", "\u03c9", Moment::Before, std::nullopt, "rad/s",
                   before.omega});

@@ -86,7 +86,8 @@ void draw_contact_frame(Canvas& canvas, const DiameterTransform& in_d,
     draw_angle(canvas, f, contact.alpha, style);
     if (style.arrows) draw_arrows(canvas, f, style);
   }
-  if (style.grain_marker) canvas.marker(f.grain, style.grain_marker->size, style.grain_marker->color);
+  if (style.grain_marker)
+    canvas.marker(f.grain, style.grain_marker->size, style.grain_marker->color);
   for (const ContactFrameStyle::Marker& m : style.contact_markers) {
     canvas.marker(f.contact, m.size, m.color);
   }

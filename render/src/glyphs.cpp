@@ -65,7 +65,8 @@ void draw_spin(Canvas& canvas, const DiameterTransform& in_d, const Eigen::Vecto
   Point first = at(from);
   if (style.segments > 0) {
     std::vector<Point> arc;
-    for (int k = 0; k <= style.segments; ++k) arc.push_back(at(from + (to - from) * k / style.segments));
+    for (int k = 0; k <= style.segments; ++k)
+      arc.push_back(at(from + (to - from) * k / style.segments));
     canvas.polyline(arc, style.stroke);
     canvas.arrow(arc[static_cast<std::size_t>(style.segments - 1)],
                  arc[static_cast<std::size_t>(style.segments)], style.stroke, style.head);

@@ -18,6 +18,7 @@
 #include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/impact_description.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 
 namespace saltbed::viewer {
 
@@ -101,7 +102,8 @@ void plot(const char* title, const std::vector<double>& values, const char* unit
 // and units come from the impact's rows (impact_description.hpp), as the
 // view's box, Fig. 7 and `saltbed collide` have them; lengths are in D,
 // speeds also in u*.
-void impact_rows(const CollisionRecord& c, const BedModelParameters& m, double D, double u) {
+void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
+                 const render::DiameterTransform& in_d, double u) {
   const ImpactDescription d = describe(c);
   const auto with_unit = [&](const char* pattern, std::string_view key) {
     return std::string(pattern) + " " + std::string(d.at(key).unit);
@@ -114,15 +116,16 @@ void impact_rows(const CollisionRecord& c, const BedModelParameters& m, double D
     text_row(std::string(mode.label).c_str(),
              (std::string(mode.text()) + " (" + equation_text(mode) + ")").c_str());
     const Eigen::Vector2d& contact = d.at("contact_point").vector();
-    row(std::string(d.at("contact_point").label).c_str(), "(%.3f, %.3f) D", contact.x() / D,
-        contact.y() / D);
+    row(std::string(d.at("contact_point").label).c_str(), "(%.3f, %.3f) D",
+        in_d.length(contact.x()), in_d.length(contact.y()));
     for (std::string_view key : {"normal", "tangent"}) {
       const ImpactRow& axis = d.at(key);
       row(std::string(axis.label).c_str(), "(%.4f, %.4f)", axis.vector().x(), axis.vector().y());
     }
   } else {
     row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, degrees(m.takeoff_angle));
-    row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
+    row("at", "(%.3f, %.3f) D", in_d.length(c.before.position.x()),
+        in_d.length(c.before.position.y()));
   }
   // v, |v| in u*, and (with a contact frame) v_n, v_tau and v_tauC, before then after.
   for (const char* when : {"before", "after"}) {
@@ -182,9 +185,9 @@ void ExplorerUi::build(ExplorerState& state, const ImFont& font, float width, fl
   view_page_ = {0.0, 0.0, std::max(1.0, double(width) - kSidePanelWidth),
                 std::max(1.0, double(height) - kTransportBarHeight)};
   if (state.camera.follow) {
-    const double D = state.session->scene().particle.diameter;
-    const Eigen::Vector2d p = state.session->cursor().state().position / D;
-    state.camera.keep_in_view(view_page_, p.x(), p.y());
+    const render::DiameterTransform in_d(state.session->scene().particle.diameter);
+    const render::Point p = in_d.point(state.session->cursor().state().position);
+    state.camera.keep_in_view(view_page_, p.x, p.y);
   }
   if (interactive) shortcuts(state);
 
@@ -347,7 +350,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
   Session& s = *state.session;
   const std::optional<std::size_t> selected = s.selected_impact();
   const double u = s.segment_at(s.position()).model.shear_velocity();
-  const double D = s.scene().particle.diameter;
+  const render::DiameterTransform in_d(s.scene().particle.diameter);  // lengths in D
   if (!selected) {
     ImGui::TextWrapped("No collision yet: press N for the first one.");
   } else {
@@ -366,28 +369,28 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 150.0f);
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
-      impact_rows(c, segment.scene.bed_model, D, u);
+      impact_rows(c, segment.scene.bed_model, in_d, u);
       if (c.has_geometry && !has_bed_spheres(model)) {
         // Nino & Garcia, Loukertchenko et al.: the particle the draw implies.
-        row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D,
-            c.bed.y / D);
+        row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
+            in_d.length(c.bed.x), in_d.length(c.bed.y));
         row("model", "%s", std::string(bed_model_citation(model)).c_str());
       } else if (c.has_geometry) {
-        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D, c.bed.y / D);
+        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r), in_d.length(c.bed.x), in_d.length(c.bed.y));
       }
       if (track.section) {
         const explorer::SectionTrack& section = s.history().sections[*track.section];
         row("section", "%llu, built at x = %.2f D",
-            static_cast<unsigned long long>(section.number), section.anchor_x / D);
+            static_cast<unsigned long long>(section.number), in_d.length(section.anchor_x));
         if (model == BedModel::Kharlamov) {
           row("start segment l", "%.3f D (eq. 5)",
-              (section.start_segment.hi - section.start_segment.lo) / D);
+              in_d.length(section.start_segment.hi - section.start_segment.lo));
         } else {
           text_row("start segment l", "none: one lattice for the trajectory");
         }
       }
       // Only a section built under the grain can overlap it.
-      if (track.section) row("penetration", "%.3g D", track.record.penetration / D);
+      if (track.section) row("penetration", "%.3g D", in_d.length(track.record.penetration));
       ImGui::EndTable();
     }
   }
@@ -422,7 +425,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
         ImGui::TableSetColumnIndex(1);
         ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
         ImGui::TableSetColumnIndex(2);
-        ImGui::Text("%.2f", c.before.position.x() / D);
+        ImGui::Text("%.2f", in_d.length(c.before.position.x()));
         ImGui::TableSetColumnIndex(3);
         if (c.has_geometry) {
           ImGui::Text("%.1f", degrees(c.impact.alpha));
@@ -628,11 +631,11 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
     ImGui::TextWrapped("%s", ref.message.c_str());
     return;
   }
-  const double D = segment.scene.particle.diameter;
+  const render::DiameterTransform in_d(segment.scene.particle.diameter);
   const double u = segment.model.shear_velocity();
   if (ImGui::BeginTable("reference", 2, ImGuiTableFlags_RowBg)) {
-    row("hop length", "%.2e D", ref.length_error / D);
-    row("apex height", "%.2e D", ref.apex_error / D);
+    row("hop length", "%.2e D", in_d.length(ref.length_error));
+    row("apex height", "%.2e D", in_d.length(ref.apex_error));
     if (ref.has_geometry) {
       row("impact angle", "%.2e deg", degrees(ref.alpha_error));
     } else {
@@ -651,12 +654,12 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
 
 void ExplorerUi::history_panel(ExplorerState& state) {
   Session& s = *state.session;
-  const double D = s.scene().particle.diameter;
+  const render::DiameterTransform in_d(s.scene().particle.diameter);
   std::vector<double> lengths, apexes, angles;
   for (const explorer::HopTrack& hop : s.history().hops) {
     if (!hop.ended || hop.end_position > s.position()) continue;
-    lengths.push_back(hop.record.length() / D);
-    apexes.push_back(hop.record.apex_y / D);
+    lengths.push_back(in_d.length(hop.record.length()));
+    apexes.push_back(in_d.length(hop.record.apex_y));
   }
   std::size_t takeoffs = 0;
   for (const explorer::ImpactTrack& impact : s.history().impacts) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "saltbed/error.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 
 namespace saltbed::explorer {
 
@@ -22,12 +23,13 @@ void ExplorerState::slower() { speed = std::max(kMinSpeed, 0.5 * speed); }
 void ExplorerState::fit_current_hop(const render::Rect& page) {
   const Session& s = *session;
   const HopTrack& hop = s.history().hops[s.current_hop()];
-  const double D = s.scene().particle.diameter;
-  double x_lo = hop.record.x_start / D, x_hi = x_lo, y_hi = 1.5;
+  const render::DiameterTransform in_d(s.scene().particle.diameter);  // the view is in D
+  double x_lo = in_d.length(hop.record.x_start), x_hi = x_lo, y_hi = 1.5;
   for (const PathSample& p : hop.path) {
-    x_lo = std::min(x_lo, (hop.record.x_start + p.x) / D);
-    x_hi = std::max(x_hi, (hop.record.x_start + p.x) / D);
-    y_hi = std::max(y_hi, p.y / D);
+    const render::Point q = in_d.point(hop.record.x_start + p.x, p.y);
+    x_lo = std::min(x_lo, q.x);
+    x_hi = std::max(x_hi, q.x);
+    y_hi = std::max(y_hi, q.y);
   }
   const double y_lo = -2.0;  // D: the bed's lowest centroids and the l bracket
   const double margin = 2.0;  // D around the hop

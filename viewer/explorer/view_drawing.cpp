@@ -86,7 +86,7 @@ BedModel model_of(const Frame& f) { return f.scene.bed_model.model; }
 // The level models' bed surface (D): where the grain's lowest point is at
 // an impact.
 double impact_level_d(const Frame& f) {
-  return impact_level(f.scene.bed_model, f.scene.bed) / f.D;
+  return f.in_d.length(impact_level(f.scene.bed_model, f.scene.bed));
 }
 
 std::string model_name(const Frame& f) { return std::string(bed_model_name(model_of(f))); }
@@ -123,7 +123,7 @@ Point in_d(const Frame& f, const Eigen::Vector2d& p) { return f.in_d.point(p); }
 double take_over_x(const Frame& f, const SectionTrack& track) {
   const double reach = 0.5 * f.D + f.session.segment_at(track.first_position).setup.section()
                                        .bed.max_radius();
-  return (track.anchor_x - reach) / f.D;
+  return f.in_d.length(track.anchor_x - reach);
 }
 
 void draw_bed_sections(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
@@ -133,8 +133,8 @@ void draw_bed_sections(render::Canvas& canvas, const Frame& f, const ViewLayers&
   const double mean_r = bed.mean_radius();
   const Stroke outline{palette::kBed, 0.6, {}};
   const Stroke current_outline{palette::kSection, 1.4, {}};
-  const double r_max = bed.max_radius() / f.D;
-  if (mean_r / f.D * f.pixels_per_d < kMinSpherePixels) {
+  const double r_max = f.in_d.length(bed.max_radius());
+  if (f.in_d.length(mean_r) * f.pixels_per_d < kMinSpherePixels) {
     // Too small to draw one by one: the bed as a band over its centroids.
     const Color band = palette::kBedFill;
     canvas.polygon({{f.world.x0, -1.0}, {f.world.x1, -1.0}, {f.world.x1, 0.5}, {f.world.x0, 0.5}},
@@ -166,7 +166,8 @@ void draw_section_marks(render::Canvas& canvas, const Frame& f, const SectionTra
   const Stroke bracket{palette::kSection, 1.4, {}};
   const Stroke anchor{palette::kSection, 0.9, {4.0, 3.0}};
   const double y = -1.55;  // D: under the lowest centroids of the bed (3 sigma_y = 1 D)
-  const double lo = track.start_segment.lo / f.D, hi = track.start_segment.hi / f.D;
+  const double lo = f.in_d.length(track.start_segment.lo);
+  const double hi = f.in_d.length(track.start_segment.hi);
   TextStyle text;
   text.size = 11.0;
   text.color = palette::kSection;
@@ -180,7 +181,7 @@ void draw_section_marks(render::Canvas& canvas, const Frame& f, const SectionTra
     canvas.line({hi, y - 0.15}, {hi, y + 0.15}, bracket);
     canvas.label({0.5 * (lo + hi), y}, format("l = %.2f D", (hi - lo)), text, 0.0, 4.0);
   }
-  const double x = track.anchor_x / f.D;
+  const double x = f.in_d.length(track.anchor_x);
   canvas.line({x, -1.2}, {x, f.world.y1}, anchor);
   text.align = render::Align::Start;
   text.baseline = render::Baseline::Top;
@@ -197,7 +198,7 @@ void draw_hop_path(render::Canvas& canvas, const Frame& f, const HopTrack& hop, 
   std::vector<Point> solid, faint;
   const double x0 = hop.record.x_start;
   for (const PathSample& s : hop.path) {
-    const Point p{(x0 + s.x) / f.D, s.y / f.D};
+    const Point p = f.in_d.point(x0 + s.x, s.y);
     std::vector<Point>& into = s.t <= cut_time ? solid : faint;
     if (&into == &faint && faint.empty() && !solid.empty()) {
       if (grain) {
@@ -232,7 +233,7 @@ void draw_trajectory(render::Canvas& canvas, const Frame& f, const ViewLayers& l
       lo += std::min(0.0f, hop.path.back().x);
       hi += std::max(0.0f, hop.path.back().x);
     }
-    if (hi / f.D < f.world.x0 - 1.0 || lo / f.D > f.world.x1 + 1.0) continue;
+    if (f.in_d.length(hi) < f.world.x0 - 1.0 || f.in_d.length(lo) > f.world.x1 + 1.0) continue;
     const double cut = k < current ? INFINITY : k > current ? -INFINITY
                                                             : t_cursor - hop.record.t_start;
     draw_hop_path(canvas, f, hop, cut, k == current ? &grain : nullptr, layers);
@@ -348,7 +349,8 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
     velocity.diameters_per_mps = kDiametersPerShearVelocity / f.u_star;
     velocity.before = {palette::kPath, 1.6, {}};
     velocity.after = {palette::kHighlight, 1.8, {}};
-    velocity.before_label = {16.0, palette::kPath, render::Align::Start, render::Baseline::Middle, 0.0};
+    velocity.before_label = {16.0, palette::kPath, render::Align::Start, render::Baseline::Middle,
+                             0.0};
     velocity.after_label = {16.0, palette::kHighlight, render::Align::Start,
                             render::Baseline::Middle, 0.0};
     velocity.before_offset = {-4.0, -10.0};
@@ -447,7 +449,7 @@ void draw_scale(render::Canvas& canvas, const Frame& f) {
   if (model_of(f) == BedModel::SekineKikkawa) {
     text.align = render::Align::End;
     canvas.page_text({page.x1 - 14.0, y}, format("equal bed spheres, d_b = %.3g D",
-                                                 bed.mean_diameter / f.D),
+                                                 f.in_d.length(bed.mean_diameter)),
                      text);
   }
   // Radii vary only in the paper's bed; the level models draw none.

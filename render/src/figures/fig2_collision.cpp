@@ -201,8 +201,9 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   zone_text.baseline = Baseline::Top;
   zone_text.color = palette::kSection;
   canvas.label({x0, trigger},
-               options.trigger == SectionTrigger::Paper ? "the paper's 3\u03c3_y = d\u0304; the section"
-                                                        : "the highest reachable sphere top; the section",
+               options.trigger == SectionTrigger::Paper
+                   ? "the paper's 3\u03c3_y = d\u0304; the section"
+                   : "the highest reachable sphere top; the section",
                zone_text, 4.0, 3.0);
   canvas.label({x0, trigger}, "is built when the grain's lowest point", zone_text, 4.0, 13.0);
   canvas.label({x0, trigger}, "reaches it (zone shaded)", zone_text, 4.0, 23.0);

@@ -18,6 +18,7 @@
 
 #include "saltbed/angles.hpp"
 #include "saltbed/flight_model.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
@@ -153,13 +154,13 @@ void draw_statistics(Canvas& canvas, const FigureContext& context) {
   Collector collector;
   for (std::uint64_t k = 0; k < kTrajectories; ++k) simulate_trajectory(setup, model, k, collector);
 
-  const double d = scene.particle.diameter;
+  const DiameterTransform in_d(scene.particle.diameter);  // lengths in D
   Panel length{"hop length  L / D", "L", "", {}, 0.0, 1.0, 24};
   Panel apex{"apex height of the centre  y_max / D", "y_max", "", {}, 0.0, 1.0, 24};
   Panel angle{"impact angle  \u03b1 / deg", "\u03b1", "\u00b0", {}, -90.0, 90.0, 24};
   for (const Collector::Hop& h : collector.hops) {
-    length.values.push_back(h.length / d);
-    apex.values.push_back(h.apex / d);
+    length.values.push_back(in_d.length(h.length));
+    apex.values.push_back(in_d.length(h.apex));
     angle.values.push_back(degrees(h.alpha));
   }
   // Ranges from the ensemble: from 0 (or below, when more than 0.5 % of the
