@@ -93,7 +93,7 @@ TEST(ExplorerScript, CommandsMoveTheSessionAndReportWhatHappened) {
   EXPECT_EQ(state.session->selected_impact(), 1u);
   EXPECT_EQ(state.session->position(), state.session->history().impacts[1].position);
   EXPECT_FALSE(state.layers.spin);
-  EXPECT_EQ(state.panel, "numerics");
+  EXPECT_EQ(state.panel, Panel::Numerics);
   EXPECT_EQ(state.speed, 0.5);
   EXPECT_EQ(host.screenshots, std::vector<std::string>{"a.png"});
   EXPECT_EQ(host.frames, 3u);

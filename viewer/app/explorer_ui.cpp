@@ -318,16 +318,16 @@ void ExplorerUi::side_panel(ExplorerState& state) {
   if (state.panel != shown_panel_) select_frames_ = 2;
   if (ImGui::BeginTabBar("panels")) {
     const char* titles[] = {"Collision", "Scene", "Numerics", "History", "Help"};
-    for (std::size_t k = 0; k < std::size(explorer::kPanelNames); ++k) {
-      const bool select = select_frames_ > 0 && state.panel == explorer::kPanelNames[k];
+    for (std::size_t k = 0; k < std::size(explorer::kPanels); ++k) {
+      const bool select = select_frames_ > 0 && state.panel == explorer::kPanels[k];
       if (ImGui::BeginTabItem(titles[k], nullptr, select ? ImGuiTabItemFlags_SetSelected : 0)) {
-        if (select_frames_ == 0) state.panel = explorer::kPanelNames[k];
-        switch (k) {
-          case 0: collision_panel(state); break;
-          case 1: scene_panel(state); break;
-          case 2: numerics_panel(state); break;
-          case 3: history_panel(state); break;
-          default: help_panel(); break;
+        if (select_frames_ == 0) state.panel = explorer::kPanels[k];
+        switch (explorer::kPanels[k]) {
+          case explorer::Panel::Collision: collision_panel(state); break;
+          case explorer::Panel::Scene: scene_panel(state); break;
+          case explorer::Panel::Numerics: numerics_panel(state); break;
+          case explorer::Panel::History: history_panel(state); break;
+          case explorer::Panel::Help: help_panel(); break;
         }
         ImGui::EndTabItem();
       }
@@ -766,9 +766,9 @@ void ExplorerUi::shortcuts(ExplorerState& state) {
     state.fit_current_hop(view_page_);
   }
   for (int k = 0; k < 5; ++k) {
-    if (pressed('1' + k)) state.panel = explorer::kPanelNames[k];
+    if (pressed('1' + k)) state.panel = explorer::kPanels[k];
   }
-  if (pressed('H') || ImGui::IsKeyPressed(kGlfwKeyF1, false)) state.panel = "help";
+  if (pressed('H') || ImGui::IsKeyPressed(kGlfwKeyF1, false)) state.panel = explorer::Panel::Help;
   if (pressed('E')) export_view(state, "png");
   if (pressed('C')) export_csv(state);
   if (pressed('Q') || pressed_key(ImGuiKey_Escape)) quit_requested_ = true;

@@ -8,6 +8,7 @@
 // Session, so a click, a shortcut and a script line do the same thing.
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "explorer/explorer_state.hpp"
@@ -77,7 +78,8 @@ class ExplorerUi {
   bool hop_input_active_ = false;
   bool quit_requested_ = false;
   int select_frames_ = 0;  // frames left to select state.panel's tab
-  std::string shown_panel_;
+  // The panel shown last frame; none before the first.
+  std::optional<explorer::Panel> shown_panel_;
   double frame_seconds_ = 0.0;
 };
 

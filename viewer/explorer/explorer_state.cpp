@@ -40,11 +40,22 @@ void ExplorerState::fit_current_hop(const render::Rect& page) {
   camera.centre_y = 0.5 * (y_lo + y_hi + 1.0);
 }
 
-std::string checked_panel(std::string_view name) {
+std::string_view panel_name(Panel panel) {
+  switch (panel) {
+    case Panel::Collision: return "collision";
+    case Panel::Scene: return "scene";
+    case Panel::Numerics: return "numerics";
+    case Panel::History: return "history";
+    case Panel::Help: return "help";
+  }
+  return "collision";
+}
+
+Panel panel_named(std::string_view name) {
   std::string names;
-  for (const char* panel : kPanelNames) {
-    if (name == panel) return panel;
-    names += (names.empty() ? "" : ", ") + std::string(panel);
+  for (Panel panel : kPanels) {
+    if (name == panel_name(panel)) return panel;
+    names += (names.empty() ? "" : ", ") + std::string(panel_name(panel));
   }
   throw InputError("unknown panel '" + std::string(name) + "'; expected one of " + names);
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "explorer/camera.hpp"
@@ -21,8 +22,15 @@ inline constexpr double kMinSpeed = 1e-3;
 inline constexpr double kMaxSpeed = 100.0;
 inline constexpr double kDefaultSpeed = 0.05;
 
-// The panels of the side bar, in tab order.
-inline constexpr const char* kPanelNames[] = {"collision", "scene", "numerics", "history", "help"};
+// The panels of the side bar.
+enum class Panel { Collision, Scene, Numerics, History, Help };
+// In tab order (the keys 1 to 5).
+inline constexpr Panel kPanels[] = {Panel::Collision, Panel::Scene, Panel::Numerics,
+                                    Panel::History, Panel::Help};
+// "collision", ...: the name a script's `panel` command takes.
+std::string_view panel_name(Panel panel);
+// The panel of that name; throws InputError listing the names.
+Panel panel_named(std::string_view name);
 
 struct ExplorerState {
   std::unique_ptr<Session> session;
@@ -35,7 +43,7 @@ struct ExplorerState {
   // not speed playback up.
   double play_clock = 0.0;
   bool play_clock_running = false;
-  std::string panel = "collision";
+  Panel panel = Panel::Collision;
   // Measured times are shown unless frozen (reproducible screenshots show
   // no wall-clock numbers).
   bool frozen_clock = false;
@@ -49,8 +57,5 @@ struct ExplorerState {
   // Moves the camera to show the cursor's hop whole, the bed under it.
   void fit_current_hop(const render::Rect& page);
 };
-
-// The panel of that name; throws InputError listing the names.
-std::string checked_panel(std::string_view name);
 
 }  // namespace saltbed::explorer

@@ -125,7 +125,7 @@ void check_words(const ScriptCommand& c) {
       layer_by_name(layers, c.args[0]);
       one_of(c.args[1], {"on", "off"});
     }
-    if (c.name == "panel") checked_panel(c.args[0]);
+    if (c.name == "panel") panel_named(c.args[0]);
     if (c.name == "toggle") Session::effect_value(Effects{}, c.args[0]);
     if (c.name == "speed") {
       const double v = number_arg(c, 0);
@@ -263,7 +263,7 @@ void run_command(const ScriptCommand& c, ExplorerState& state, ScriptHost& host)
   } else if (name == "layer") {
     layer_by_name(state.layers, c.args[0]) = c.args[1] == "on";
   } else if (name == "panel") {
-    state.panel = checked_panel(c.args[0]);
+    state.panel = panel_named(c.args[0]);
   } else if (name == "screenshot") {
     host.screenshot(c.args[0]);
   } else if (name == "export") {
