@@ -18,48 +18,6 @@ namespace {
 
 enum class Arg { Integer, Count, Number, Word, Path, Rest };
 
-struct Spec {
-  std::string_view name;
-  std::vector<Arg> required;
-  std::vector<Arg> optional;
-};
-
-const std::vector<Spec>& specs() {
-  static const std::vector<Spec> table = {
-      {"step", {Arg::Integer}, {}},
-      {"back", {Arg::Count}, {}},
-      {"next-collision", {}, {Arg::Count}},
-      {"prev-collision", {}, {Arg::Count}},
-      {"hop", {Arg::Count}, {}},
-      {"play", {Arg::Number}, {}},
-      {"speed", {Arg::Number}, {}},
-      {"playing", {Arg::Word}, {}},
-      {"set", {Arg::Word, Arg::Rest}, {}},
-      {"toggle", {Arg::Word}, {}},
-      {"camera", {Arg::Word}, {}},
-      {"zoom", {Arg::Number}, {}},
-      {"centre", {Arg::Number, Arg::Number}, {}},
-      {"pan", {Arg::Number, Arg::Number}, {}},
-      {"layer", {Arg::Word, Arg::Word}, {}},
-      {"panel", {Arg::Word}, {}},
-      {"screenshot", {Arg::Path}, {}},
-      {"export", {Arg::Path}, {}},
-      {"export-csv", {Arg::Path}, {}},
-      {"dump", {Arg::Path}, {}},
-      {"frames", {Arg::Count}, {}},
-      {"measure-frames", {Arg::Count}, {}},
-      {"quit", {}, {}},
-  };
-  return table;
-}
-
-const Spec* find_spec(std::string_view name) {
-  for (const Spec& spec : specs()) {
-    if (spec.name == name) return &spec;
-  }
-  return nullptr;
-}
-
 bool parse_integer(std::string_view text, std::int64_t& value) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   return error == std::errc{} && end == text.data() + text.size();
@@ -106,42 +64,283 @@ void check_argument(const ScriptCommand& c, Arg kind, const std::string& text) {
   }
 }
 
-// The checks that need no session: words from a fixed set.
-void check_words(const ScriptCommand& c) {
-  const auto one_of = [&](const std::string& word, std::initializer_list<std::string_view> set) {
-    std::string names;
-    for (std::string_view w : set) {
-      if (word == w) return;
-      names += (names.empty() ? "" : ", ") + std::string(w);
-    }
-    throw InputError(c.where() + ": " + c.name + ": expected one of " + names + ", got '" + word +
-                     "'");
-  };
+// What a command's action did: its move was made in full, stopped short
+// (reported as a warning with the session's message), or the action
+// reported its outcome itself.
+enum class Outcome { Done, StoppedShort, Reported };
+
+using Check = void (*)(const ScriptCommand&);
+using Action = Outcome (*)(const ScriptCommand&, ExplorerState&, ScriptHost&);
+
+// One script command: its name, its arguments (the kinds parse_script
+// checks), the checks that need no session, and what it does.
+struct Spec {
+  std::string_view name;
+  std::vector<Arg> required;
+  std::vector<Arg> optional;
+  Check check;  // null: the kinds are all there is to check
+  Action action;
+};
+
+Outcome moved_if(bool moved) { return moved ? Outcome::Done : Outcome::StoppedShort; }
+
+// A word of a fixed set, or InputError naming the set.
+void one_of(const ScriptCommand& c, const std::string& word,
+            std::initializer_list<std::string_view> set) {
+  std::string names;
+  for (std::string_view w : set) {
+    if (word == w) return;
+    names += (names.empty() ? "" : ", ") + std::string(w);
+  }
+  throw InputError(c.where() + ": " + c.name + ": expected one of " + names + ", got '" + word +
+                   "'");
+}
+
+// set and toggle report a refused edit as a warning, not as an error.
+Outcome edit(const ScriptCommand& c, ExplorerState& state, bool toggle) {
+  Session& s = *state.session;
   try {
-    if (c.name == "camera") one_of(c.args[0], {"follow", "free", "fit"});
-    if (c.name == "playing") one_of(c.args[0], {"on", "off"});
-    if (c.name == "layer") {
-      ViewLayers layers;
-      layer_by_name(layers, c.args[0]);
-      one_of(c.args[1], {"on", "off"});
+    if (toggle) {
+      s.toggle_effect(c.args[0]);
+    } else {
+      s.set(c.args[0], c.args[1]);
     }
-    if (c.name == "panel") panel_named(c.args[0]);
-    if (c.name == "toggle") Session::effect_value(Effects{}, c.args[0]);
-    if (c.name == "speed") {
-      const double v = number_arg(c, 0);
-      if (v < kMinSpeed || v > kMaxSpeed) {
-        throw InputError("speed must be in [" + shortest_text(kMinSpeed) + ", " +
-                         shortest_text(kMaxSpeed) + "] simulated s per s");
-      }
-    }
-    if (c.name == "zoom") {
-      const double v = number_arg(c, 0);
-      if (v < kMinPixelsPerDiameter || v > kMaxPixelsPerDiameter) {
-        throw InputError("zoom must be in [" + shortest_text(kMinPixelsPerDiameter) + ", " +
-                         shortest_text(kMaxPixelsPerDiameter) + "] pixels per D");
-      }
-    }
-    if (c.name == "play" && number_arg(c, 0) < 0.0) throw InputError("play needs seconds >= 0");
+    state.status = s.message();
+  } catch (const InputError& e) {
+    state.status = e.what();
+    state.warn(c.where() + ": " + e.what());
+  }
+  return Outcome::Reported;
+}
+
+// The commands, in the order the unknown-command message lists them: one
+// row each (the table is long, its rows are not).
+const std::vector<Spec>& specs() {
+  using C = const ScriptCommand&;
+  using S = ExplorerState&;
+  using H = ScriptHost&;
+  static const std::vector<Spec> table = {
+      {"step",
+       {Arg::Integer},
+       {},
+       nullptr,
+       [](C c, S state, H) { return moved_if(state.session->step(integer_arg(c, 0, 0))); }},
+      {"back",
+       {Arg::Count},
+       {},
+       nullptr,
+       [](C c, S state, H) { return moved_if(state.session->step(-integer_arg(c, 0, 0))); }},
+      {"next-collision",
+       {},
+       {Arg::Count},
+       nullptr,
+       [](C c, S state, H) {
+         return moved_if(
+             state.session->next_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1))));
+       }},
+      {"prev-collision",
+       {},
+       {Arg::Count},
+       nullptr,
+       [](C c, S state, H) {
+         return moved_if(
+             state.session->previous_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1))));
+       }},
+      {"hop",
+       {Arg::Count},
+       {},
+       nullptr,
+       [](C c, S state, H) {
+         return moved_if(
+             state.session->go_to_hop(static_cast<std::uint64_t>(integer_arg(c, 0, 0))));
+       }},
+      {"play",
+       {Arg::Number},
+       {},
+       [](C c) {
+         if (number_arg(c, 0) < 0.0) throw InputError("play needs seconds >= 0");
+       },
+       [](C c, S state, H) { return moved_if(state.session->advance_time(number_arg(c, 0))); }},
+      {"speed",
+       {Arg::Number},
+       {},
+       [](C c) {
+         const double v = number_arg(c, 0);
+         if (v < kMinSpeed || v > kMaxSpeed) {
+           throw InputError("speed must be in [" + shortest_text(kMinSpeed) + ", " +
+                            shortest_text(kMaxSpeed) + "] simulated s per s");
+         }
+       },
+       [](C c, S state, H) {
+         state.speed = number_arg(c, 0);
+         return Outcome::Done;
+       }},
+      {"playing",
+       {Arg::Word},
+       {},
+       [](C c) {
+         one_of(c, c.args[0], {"on", "off"});
+       },
+       [](C c, S state, H) {
+         state.playing = c.args[0] == "on";
+         return Outcome::Done;
+       }},
+      {"set",
+       {Arg::Word, Arg::Rest},
+       {},
+       nullptr,
+       [](C c, S state, H) { return edit(c, state, false); }},
+      {"toggle",
+       {Arg::Word},
+       {},
+       [](C c) { Session::effect_value(Effects{}, c.args[0]); },
+       [](C c, S state, H) { return edit(c, state, true); }},
+      {"camera",
+       {Arg::Word},
+       {},
+       [](C c) {
+         one_of(c, c.args[0], {"follow", "free", "fit"});
+       },
+       [](C c, S state, H host) {
+         if (c.args[0] == "fit") {
+           state.camera.follow = false;
+           state.fit_current_hop(host.view_page());
+         } else {
+           state.camera.follow = c.args[0] == "follow";
+         }
+         return Outcome::Done;
+       }},
+      {"zoom",
+       {Arg::Number},
+       {},
+       [](C c) {
+         const double v = number_arg(c, 0);
+         if (v < kMinPixelsPerDiameter || v > kMaxPixelsPerDiameter) {
+           throw InputError("zoom must be in [" + shortest_text(kMinPixelsPerDiameter) + ", " +
+                            shortest_text(kMaxPixelsPerDiameter) + "] pixels per D");
+         }
+       },
+       [](C c, S state, H) {
+         state.camera.pixels_per_diameter = number_arg(c, 0);
+         return Outcome::Done;
+       }},
+      {"centre",
+       {Arg::Number, Arg::Number},
+       {},
+       nullptr,
+       [](C c, S state, H) {
+         state.camera.follow = false;
+         state.camera.centre_x = number_arg(c, 0);
+         state.camera.centre_y = number_arg(c, 1);
+         return Outcome::Done;
+       }},
+      {"pan",
+       {Arg::Number, Arg::Number},
+       {},
+       nullptr,
+       [](C c, S state, H) {
+         state.camera.follow = false;
+         state.camera.centre_x += number_arg(c, 0);
+         state.camera.centre_y += number_arg(c, 1);
+         return Outcome::Done;
+       }},
+      {"layer",
+       {Arg::Word, Arg::Word},
+       {},
+       [](C c) {
+         ViewLayers layers;
+         layer_by_name(layers, c.args[0]);
+         one_of(c, c.args[1], {"on", "off"});
+       },
+       [](C c, S state, H) {
+         layer_by_name(state.layers, c.args[0]) = c.args[1] == "on";
+         return Outcome::Done;
+       }},
+      {"panel",
+       {Arg::Word},
+       {},
+       [](C c) { panel_named(c.args[0]); },
+       [](C c, S state, H) {
+         state.panel = panel_named(c.args[0]);
+         return Outcome::Done;
+       }},
+      {"screenshot",
+       {Arg::Path},
+       {},
+       nullptr,
+       [](C c, S, H host) {
+         host.screenshot(c.args[0]);
+         return Outcome::Done;
+       }},
+      {"export",
+       {Arg::Path},
+       {},
+       nullptr,
+       [](C c, S state, H host) {
+         const render::Rect page = host.view_page();
+         export_view(c.args[0], page.width(), page.height(), *state.session, state.camera,
+                     state.layers, host.font_file());
+         return Outcome::Done;
+       }},
+      {"export-csv",
+       {Arg::Path},
+       {},
+       nullptr,
+       [](C c, S state, H) {
+         export_history(c.args[0], *state.session);
+         return Outcome::Done;
+       }},
+      {"dump",
+       {Arg::Path},
+       {},
+       nullptr,
+       [](C c, S state, H) {
+         std::ofstream out(c.args[0]);
+         if (!out) throw std::runtime_error(c.where() + ": cannot write " + c.args[0]);
+         out << state_json(state) << '\n';
+         return Outcome::Done;
+       }},
+      {"frames",
+       {Arg::Count},
+       {},
+       nullptr,
+       [](C c, S, H host) {
+         host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), false);
+         return Outcome::Done;
+       }},
+      {"measure-frames",
+       {Arg::Count},
+       {},
+       nullptr,
+       [](C c, S, H host) {
+         host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), true);
+         return Outcome::Done;
+       }},
+      {"quit",
+       {},
+       {},
+       nullptr,
+       [](C, S, H host) {
+         host.request_quit();
+         return Outcome::Done;
+       }},
+  };
+  return table;
+}
+
+const Spec* find_spec(std::string_view name) {
+  for (const Spec& spec : specs()) {
+    if (spec.name == name) return &spec;
+  }
+  return nullptr;
+}
+
+// The checks that need no session (words from a fixed set, ranges), each
+// message prefixed with the line.
+void check_words(const ScriptCommand& c, const Spec& spec) {
+  if (!spec.check) return;
+  try {
+    spec.check(c);
   } catch (const InputError& e) {
     const std::string message = e.what();
     if (message.starts_with(c.where())) throw;
@@ -196,7 +395,7 @@ std::vector<ScriptCommand> parse_script(std::string_view text, const std::string
                                                  : spec->optional[k - spec->required.size()];
       check_argument(c, kind, c.args[k]);
     }
-    check_words(c);
+    check_words(c, *spec);
     commands.push_back(std::move(c));
   }
   return commands;
@@ -211,77 +410,12 @@ std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
 }
 
 void run_command(const ScriptCommand& c, ExplorerState& state, ScriptHost& host) {
-  Session& s = *state.session;
-  bool moved = true;
-  const std::string& name = c.name;
-  if (name == "step") {
-    moved = s.step(integer_arg(c, 0, 0));
-  } else if (name == "back") {
-    moved = s.step(-integer_arg(c, 0, 0));
-  } else if (name == "next-collision") {
-    moved = s.next_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1)));
-  } else if (name == "prev-collision") {
-    moved = s.previous_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1)));
-  } else if (name == "hop") {
-    moved = s.go_to_hop(static_cast<std::uint64_t>(integer_arg(c, 0, 0)));
-  } else if (name == "play") {
-    moved = s.advance_time(number_arg(c, 0));
-  } else if (name == "speed") {
-    state.speed = number_arg(c, 0);
-  } else if (name == "playing") {
-    state.playing = c.args[0] == "on";
-  } else if (name == "set" || name == "toggle") {
-    try {
-      if (name == "set") {
-        s.set(c.args[0], c.args[1]);
-      } else {
-        s.toggle_effect(c.args[0]);
-      }
-      state.status = s.message();
-    } catch (const InputError& e) {
-      state.status = e.what();
-      state.warn(c.where() + ": " + e.what());
-    }
-    return;
-  } else if (name == "camera") {
-    if (c.args[0] == "fit") {
-      state.camera.follow = false;
-      state.fit_current_hop(host.view_page());
-    } else {
-      state.camera.follow = c.args[0] == "follow";
-    }
-  } else if (name == "zoom") {
-    state.camera.pixels_per_diameter = number_arg(c, 0);
-  } else if (name == "centre") {
-    state.camera.follow = false;
-    state.camera.centre_x = number_arg(c, 0);
-    state.camera.centre_y = number_arg(c, 1);
-  } else if (name == "pan") {
-    state.camera.follow = false;
-    state.camera.centre_x += number_arg(c, 0);
-    state.camera.centre_y += number_arg(c, 1);
-  } else if (name == "layer") {
-    layer_by_name(state.layers, c.args[0]) = c.args[1] == "on";
-  } else if (name == "panel") {
-    state.panel = panel_named(c.args[0]);
-  } else if (name == "screenshot") {
-    host.screenshot(c.args[0]);
-  } else if (name == "export") {
-    const render::Rect page = host.view_page();
-    export_view(c.args[0], page.width(), page.height(), s, state.camera, state.layers,
-                host.font_file());
-  } else if (name == "export-csv") {
-    export_history(c.args[0], s);
-  } else if (name == "dump") {
-    std::ofstream out(c.args[0]);
-    if (!out) throw std::runtime_error(c.where() + ": cannot write " + c.args[0]);
-    out << state_json(state) << '\n';
-  } else if (name == "frames" || name == "measure-frames") {
-    host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), name == "measure-frames");
-  } else if (name == "quit") {
-    host.request_quit();
-  }
-  if (!moved) {
+  // parse_script admits known commands only; another does nothing.
+  const Spec* spec = find_spec(c.name);
+  const Outcome outcome = spec ? spec->action(c, state, host) : Outcome::Done;
+  if (outcome == Outcome::Reported) return;
+  const Session& s = *state.session;
+  if (outcome == Outcome::StoppedShort) {
     state.status = s.message();
     state.warn(c.where() + ": " + s.message());
   } else if (!s.message().empty()) {
