@@ -42,7 +42,7 @@ gtest_discover_tests(saltbed_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIM
 
 # Golden-image tests of the figures (render module).
 if(SALTBED_BUILD_RENDER)
-  add_executable(saltbed_render_tests test_figures.cpp)
+  add_executable(saltbed_render_tests test_figures.cpp test_glyphs.cpp)
   target_link_libraries(saltbed_render_tests PRIVATE saltbed::render saltbed::compile_options
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(saltbed_render_tests PRIVATE
