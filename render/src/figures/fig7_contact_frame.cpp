@@ -39,6 +39,9 @@ namespace {
 constexpr double kAlphaLow = radians(25.0);
 constexpr double kAlphaHigh = radians(35.0);
 
+// The drawing's width is the page's less this (pt): the numbers' column.
+constexpr double kTextWidth = 168.0;
+
 // Keeps the first impact with alpha in [kAlphaLow, kAlphaHigh].
 class FirstObliqueImpact final : public SaltationObserver {
  public:
@@ -78,14 +81,19 @@ std::string with_minus(const std::string& s) {
   return out;
 }
 
-}  // namespace
+// What the figure shows: the state before, the sphere struck, the impact,
+// and where they came from (the footnote).
+struct ShownImpact {
+  GrainState before;
+  Sphere bed;
+  ImpactResult impact;
+  std::string source;
+};
 
-void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
-  Scene scene = context.scene;
-  scene.seed = context.seed;
-  scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
-  const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+// The impact the figure shows: the first oblique impact of trajectory 0,
+// or the chosen state when none of its first hops has one.
+ShownImpact shown_impact(const Scene& scene, const SaltationSetup& setup, const FlightModel& model,
+                         std::uint64_t seed) {
   FirstObliqueImpact observer;
   std::string source;
   GrainState before;
@@ -96,7 +104,6 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   } catch (const std::exception&) {
     observer.found.reset();  // a scene the saltation engine rejects: the chosen state below
   }
-  const double D = scene.particle.diameter;
   const double r = setup.grain().radius;
   if (observer.found) {
     const CollisionRecord& c = observer.found->collision;
@@ -107,7 +114,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     before.position = impact.contact_point + r * impact.normal;
     char text[120];
     std::snprintf(text, sizeof text, "scene \"%s\", seed %llu, trajectory 0, impact ending hop %llu",
-                  scene.name.c_str(), static_cast<unsigned long long>(context.seed),
+                  scene.name.c_str(), static_cast<unsigned long long>(seed),
                   static_cast<unsigned long long>(observer.found->hop));
     source = text;
   } else {
@@ -122,7 +129,41 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     impact = resolve_impact(before, setup.grain(), bed, scene.collision);
     source = "chosen state: \u03b1 = 30\u00b0, v\u207b = (0.25, \u22120.08) m/s, \u03c9\u207b = \u221260 rad/s";
   }
+  return {before, bed, impact, source};
+}
 
+// The contact frame as Fig. 7 draws it: n and tau in the section colour,
+// `arrow_length` D long, labelled on the tau side (n at its middle); the
+// vertical up to above the grain centre, the angle under the arrows and
+// labelled "α" only; the centre line and the contact plane.
+ContactFrameStyle fig7_frame_style(double arrow_length) {
+  ContactFrameStyle frame;
+  frame.arrow_length = arrow_length;
+  frame.arrow = {palette::kSection, 1.5, {}};
+  frame.arrow_label = {10.0, palette::kSection, Align::Middle, Baseline::Middle, 0.0};
+  frame.n_label_at = ContactFrameStyle::NLabelAt::Middle;
+  frame.label_offset = {0.0, 0.0};
+  frame.label_tau_gap = 9.0;
+  frame.vertical_to = ContactFrameStyle::VerticalTo::AboveGrainCentre;
+  frame.vertical = {palette::kInk, 0.7, {4.0, 2.5}};
+  frame.arc_radius = 0.64;
+  frame.arc = {palette::kInk, 0.9, {}};
+  frame.arc_label_value = false;
+  frame.arc_label_size = 10.0;
+  frame.angle_over_arrows = false;
+  frame.centre_line = Stroke{palette::kInk, 0.9, {}};
+  frame.contact_plane = Stroke{palette::kInk, 0.6, {1.5, 2.0}};
+  frame.contact_markers = {{5.0, palette::kContact}};
+  return frame;
+}
+
+// The drawing on the left: the two spheres, the contact frame, the
+// velocities and the spins, to scale in D.
+void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, double r) {
+  const GrainState& before = shown.before;
+  const Sphere& bed = shown.bed;
+  const ImpactResult& impact = shown.impact;
+  const double text_width = kTextWidth;
   // In units of D, for the extent of the drawing; the glyphs take metres.
   const DiameterTransform in_d(D);
   const Point B = in_d.centre(bed);
@@ -147,7 +188,6 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   draw_title(canvas, "Fig. 7  The contact frame C\u03c4n: \u03b1 (eq. 4), the impulse law (eqs. 7\u201311)");
 
   // The drawing on the left, the numbers on the right.
-  const double text_width = 168.0;
   const Rect area{10.0, 28.0, canvas.width() - text_width - 8.0, canvas.height() - 24.0};
   double x0 = std::min({B.x - rb, G.x - rr, v_in.x, v_out.x, C.x - 0.3}) - 0.35;
   double x1 = std::max({B.x + rb, G.x + rr, v_in.x, v_out.x, tau_tip.x}) + 0.35;
@@ -166,24 +206,8 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   // the angle of n from the vertical, positive with the bed sphere
   // downstream); the contact plane upstream of C only (downstream it lies
   // under the tau arrow); n and tau from C, labelled on the tau side.
-  ContactFrameStyle frame;
-  frame.arrow_length = kUnit;
-  frame.arrow = {palette::kSection, 1.5, {}};
-  frame.arrow_label = {10.0, palette::kSection, Align::Middle, Baseline::Middle, 0.0};
-  frame.n_label_at = ContactFrameStyle::NLabelAt::Middle;
-  frame.label_offset = {0.0, 0.0};
-  frame.label_tau_gap = 9.0;
-  frame.vertical_to = ContactFrameStyle::VerticalTo::AboveGrainCentre;
-  frame.vertical = {palette::kInk, 0.7, {4.0, 2.5}};
-  frame.arc_radius = 0.64;
-  frame.arc = {palette::kInk, 0.9, {}};
-  frame.arc_label_value = false;
-  frame.arc_label_size = 10.0;
-  frame.angle_over_arrows = false;
-  frame.centre_line = Stroke{palette::kInk, 0.9, {}};
-  frame.contact_plane = Stroke{palette::kInk, 0.6, {1.5, 2.0}};
-  frame.contact_markers = {{5.0, palette::kContact}};
-  draw_contact_frame(canvas, in_d, contact_geometry(impact, bed, before.position), frame);
+  draw_contact_frame(canvas, in_d, contact_geometry(impact, bed, before.position),
+                     fig7_frame_style(kUnit));
 
   TextStyle label;
   label.size = 9.0;
@@ -223,7 +247,14 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
               ccw ? 0.8 * pi : 0.45 * pi, "\u03c9\u207a", spin);
   }
 
-  // The numbers of the impact.
+}
+
+// The numbers of the impact on the right, from its rows (describe).
+void draw_impact_numbers(Canvas& canvas, const Scene& scene, const ShownImpact& shown) {
+  const GrainState& before = shown.before;
+  const ImpactResult& impact = shown.impact;
+  const double D = scene.particle.diameter;
+  const double text_width = kTextWidth;
   const GrainInertia& inertia = impact.inertia;
   const double e = scene.collision.restitution;
   const double stick_limit =
@@ -307,11 +338,25 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   row(line);
   row("velocity arrows 1 D = 0.25 m/s");
 
+}
+
+}  // namespace
+
+void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
+  Scene scene = context.scene;
+  scene.seed = context.seed;
+  scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  const ShownImpact shown = shown_impact(scene, setup, model, context.seed);
+  draw_contact_drawing(canvas, shown, scene.particle.diameter, setup.grain().radius);
+  draw_impact_numbers(canvas, scene, shown);
+
   TextStyle foot;
   foot.size = 7.5;
   foot.color = palette::kBed;
   foot.baseline = Baseline::Bottom;
-  canvas.page_text({10.0, canvas.height() - 8.0}, source, foot);
+  canvas.page_text({10.0, canvas.height() - 8.0}, shown.source, foot);
 }
 
 }  // namespace saltbed::render
