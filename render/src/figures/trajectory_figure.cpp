@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,103 @@ class Collector final : public SaltationObserver {
   std::map<double, Sphere> spheres;
 };
 
+// The spheres the snapshots forgot: each section rebuilt from its stream
+// up to the furthest impact on it.
+void add_section_spheres(const SaltationSetup& setup, std::uint64_t seed, Collector& collector) {
+  std::vector<std::pair<double, double>> sections;  // anchor, furthest impact x
+  for (const ImpactRecord& impact : collector.impacts) {
+    const SectionSnapshot& snapshot = impact.collision.section;
+    const double x = impact.collision.before.position.x();
+    if (sections.empty() || sections.back().first != snapshot.anchor_x) {
+      sections.emplace_back(snapshot.anchor_x, x);
+    } else {
+      sections.back().second = std::max(sections.back().second, x);
+    }
+  }
+  for (std::size_t k = 0; k < sections.size(); ++k) {
+    Section section(setup.section(), sections[k].first, seed, 0, k);
+    section.extend_to(sections[k].second, setup.grain().radius);
+    for (const Sphere& s : section.spheres()) collector.spheres.emplace(s.x, s);
+  }
+}
+
+// The strokes and fills the legend names, shared with the drawing.
+struct TrajectoryStyles {
+  Stroke mean_level{palette::kSection, 0.8, {4.0, 3.0}};
+  Stroke outline{palette::kBed, 0.6, {}};
+  Stroke struck_outline{palette::kContact, 0.8, {}};
+  Color struck_fill = palette::kContact.with_alpha(0.45);
+  Stroke path{palette::kPath, 1.1, {}};
+  Stroke grain_outline{palette::kGrain, 0.8, {}};
+  Color grain_fill = palette::kGrain.with_alpha(0.3);
+};
+
+// One of the two strips the trajectory is cut into (D).
+struct Strip {
+  double x0, x1, y0, y1;
+};
+
+// A strip's drawing: the mean level, the bed within 2 D of it, the spheres
+// struck, the paths, the grain at each impact, the contact points and the
+// apexes with the hop numbers.
+void draw_strip_contents(Canvas& canvas, const Strip& strip, const DiameterTransform& in_d,
+                         std::span<const Sphere> bed, const Collector& collector,
+                         double grain_radius, const TrajectoryStyles& styles) {
+  TextStyle hop_label;
+  hop_label.size = 7.5;
+  hop_label.align = Align::Middle;
+  hop_label.baseline = Baseline::Bottom;
+  canvas.line({strip.x0, 0.0}, {strip.x1, 0.0}, styles.mean_level);
+  // The bed spheres within 2 D of the strip.
+  draw_bed(canvas, in_d, bed,
+           {{styles.outline, palette::kBedFill}, {}, strip.x0 - 2.0, strip.x1 + 2.0});
+  // The spheres struck, then the path over them, the grain at each
+  // impact touching the sphere it struck, the contact points.
+  for (const ImpactRecord& impact : collector.impacts) {
+    draw_sphere(canvas, in_d, impact.collision.bed, {styles.struck_outline, styles.struck_fill});
+  }
+  for (const HopPath& hop : collector.hops) draw_path(canvas, in_d, hop.points, styles.path);
+  for (const ImpactRecord& impact : collector.impacts) {
+    draw_grain(canvas, in_d, impact.collision.before.position, grain_radius,
+               {styles.grain_outline, styles.grain_fill});
+  }
+  for (const ImpactRecord& impact : collector.impacts) {
+    const Point c = in_d.point(impact.collision.impact.contact_point);
+    canvas.marker(c, 3.5, palette::kContact);
+    canvas.marker(c, 1.4, palette::kInk);
+  }
+  // The apex of each hop, with the hop's number above it.
+  for (std::size_t k = 0; k < collector.hops.size(); ++k) {
+    const Point apex = in_d.point(collector.hops[k].apex.x, collector.hops[k].apex.y);
+    canvas.marker(apex, 4.0, palette::kHighlight);
+    canvas.label(apex, std::to_string(k), hop_label, 0.0, -3.5);
+  }
+}
+
+void draw_trajectory_legend(Canvas& canvas, double left, double right, double legend_top,
+                            const TrajectoryStyles& styles) {
+  // The legend in two boxes under the lower strip's axis title. The apex
+  // entry gets a marker drawn over an invisible line sample (draw_legend
+  // draws lines and squares only; its rows are font + 4 pt apart).
+  const double legend_font = 8.0;
+  draw_legend(canvas, {left, legend_top},
+              {{"path of the grain centre", styles.path, {}, false},
+               {"bed spheres of its sections", styles.outline, palette::kBedFill, true},
+               {"mean level of centroids, y = 0", styles.mean_level, {}, false}},
+              legend_font);
+  const double second = left + 0.5 * (canvas.width() - left - right);
+  draw_legend(canvas, {second, legend_top},
+              {{"grain at an impact", styles.grain_outline, styles.grain_fill, true},
+               {"sphere struck, \u2022 contact point", styles.struck_outline, styles.struck_fill,
+                true},
+               {"apex of a hop, with the hop's number", {palette::kInk.with_alpha(0.0), 0.1, {}},
+                {}, false}},
+              legend_font);
+  const double row_height = legend_font + 4.0;
+  canvas.page_ellipse({second + 5.0 + 8.0, legend_top + 3.0 + 2.5 * row_height}, 2.0, 2.0, nullptr,
+                      &palette::kHighlight);
+}
+
 }  // namespace
 
 void draw_trajectory(Canvas& canvas, const FigureContext& context) {
@@ -117,25 +215,7 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   draw_title(canvas, text);
   if (collector.hops.empty()) return;
 
-  // The spheres the snapshots forgot: each section rebuilt from its stream
-  // up to the furthest impact on it.
-  {
-    std::vector<std::pair<double, double>> sections;  // anchor, furthest impact x
-    for (const ImpactRecord& impact : collector.impacts) {
-      const SectionSnapshot& snapshot = impact.collision.section;
-      const double x = impact.collision.before.position.x();
-      if (sections.empty() || sections.back().first != snapshot.anchor_x) {
-        sections.emplace_back(snapshot.anchor_x, x);
-      } else {
-        sections.back().second = std::max(sections.back().second, x);
-      }
-    }
-    for (std::size_t k = 0; k < sections.size(); ++k) {
-      Section section(setup.section(), sections[k].first, scene.seed, 0, k);
-      section.extend_to(sections[k].second, setup.grain().radius);
-      for (const Sphere& s : section.spheres()) collector.spheres.emplace(s.x, s);
-    }
-  }
+  add_section_spheres(setup, scene.seed, collector);
 
   // The path's extent (D) and the cut at the impact nearest its middle.
   double x_lo = 1e300, x_hi = -1e300;
@@ -156,9 +236,6 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   }
   constexpr double kMargin = 2.0;  // D beyond the path and beyond the cut
   const double width = std::max(cut - x_lo, x_hi - cut) + 2.0 * kMargin;
-  struct Strip {
-    double x0, x1, y0, y1;
-  };
   Strip strips[2] = {{x_lo - kMargin, x_lo - kMargin + width, -1.5, 0.0},
                      {x_hi + kMargin - width, x_hi + kMargin, -1.5, 0.0}};
   for (Strip& strip : strips) {
@@ -178,17 +255,7 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   const double scale = std::min((canvas.width() - left - right) / width,
                                 (canvas.height() - top_margin - gap - bottom) / heights);
 
-  const Stroke mean_level{palette::kSection, 0.8, {4.0, 3.0}};
-  const Stroke outline{palette::kBed, 0.6, {}};
-  const Stroke struck_outline{palette::kContact, 0.8, {}};
-  const Color struck_fill = palette::kContact.with_alpha(0.45);
-  const Stroke path_stroke{palette::kPath, 1.1, {}};
-  const Stroke grain_outline{palette::kGrain, 0.8, {}};
-  const Color grain_fill = palette::kGrain.with_alpha(0.3);
-  TextStyle hop_label;
-  hop_label.size = 7.5;
-  hop_label.align = Align::Middle;
-  hop_label.baseline = Baseline::Bottom;
+  const TrajectoryStyles styles;
   std::vector<Sphere> bed;
   bed.reserve(collector.spheres.size());
   for (const auto& [x, s] : collector.spheres) bed.push_back(s);
@@ -201,30 +268,7 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
     page_y = area.y1 + gap;
     canvas.set_transform(Transform({strip.x0, strip.y0, strip.x1, strip.y1}, area, true));
     canvas.push_clip(area);
-    canvas.line({strip.x0, 0.0}, {strip.x1, 0.0}, mean_level);
-    // The bed spheres within 2 D of the strip.
-    draw_bed(canvas, in_d, bed, {{outline, palette::kBedFill}, {}, strip.x0 - 2.0, strip.x1 + 2.0});
-    // The spheres struck, then the path over them, the grain at each
-    // impact touching the sphere it struck, the contact points.
-    for (const ImpactRecord& impact : collector.impacts) {
-      draw_sphere(canvas, in_d, impact.collision.bed, {struck_outline, struck_fill});
-    }
-    for (const HopPath& hop : collector.hops) draw_path(canvas, in_d, hop.points, path_stroke);
-    for (const ImpactRecord& impact : collector.impacts) {
-      draw_grain(canvas, in_d, impact.collision.before.position, setup.grain().radius,
-                 {grain_outline, grain_fill});
-    }
-    for (const ImpactRecord& impact : collector.impacts) {
-      const Point c = in_d.point(impact.collision.impact.contact_point);
-      canvas.marker(c, 3.5, palette::kContact);
-      canvas.marker(c, 1.4, palette::kInk);
-    }
-    // The apex of each hop, with the hop's number above it.
-    for (std::size_t k = 0; k < collector.hops.size(); ++k) {
-      const Point apex = in_d.point(collector.hops[k].apex.x, collector.hops[k].apex.y);
-      canvas.marker(apex, 4.0, palette::kHighlight);
-      canvas.label(apex, std::to_string(k), hop_label, 0.0, -3.5);
-    }
+    draw_strip_contents(canvas, strip, in_d, bed, collector, setup.grain().radius, styles);
     canvas.pop_clip();
     draw_axes(canvas, {row == 1 ? "x / D" : "", 10, false}, {"y / D", 5, false});
     last_page = area;
@@ -243,26 +287,7 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
     }
   }
 
-  // The legend in two boxes under the lower strip's axis title. The apex
-  // entry gets a marker drawn over an invisible line sample (draw_legend
-  // draws lines and squares only; its rows are font + 4 pt apart).
-  const double legend_top = last_page.y1 + 32.0;
-  const double legend_font = 8.0;
-  draw_legend(canvas, {left, legend_top},
-              {{"path of the grain centre", path_stroke, {}, false},
-               {"bed spheres of its sections", outline, palette::kBedFill, true},
-               {"mean level of centroids, y = 0", mean_level, {}, false}},
-              legend_font);
-  const double second = left + 0.5 * (canvas.width() - left - right);
-  draw_legend(canvas, {second, legend_top},
-              {{"grain at an impact", grain_outline, grain_fill, true},
-               {"sphere struck, \u2022 contact point", struck_outline, struck_fill, true},
-               {"apex of a hop, with the hop's number", {palette::kInk.with_alpha(0.0), 0.1, {}},
-                {}, false}},
-              legend_font);
-  const double row_height = legend_font + 4.0;
-  canvas.page_ellipse({second + 5.0 + 8.0, legend_top + 3.0 + 2.5 * row_height}, 2.0, 2.0, nullptr,
-                      &palette::kHighlight);
+  draw_trajectory_legend(canvas, left, right, last_page.y1 + 32.0, styles);
 }
 
 }  // namespace saltbed::render
