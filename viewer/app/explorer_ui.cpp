@@ -161,6 +161,58 @@ void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
       energy_before > 0 ? d.at("energy_after").number() / energy_before : 0.0);
 }
 
+// The table of every collision computed, the selected one highlighted;
+// the position of the row clicked, if one was.
+std::optional<std::uint64_t> collisions_table(const Session& s, std::optional<std::size_t> selected,
+                                              const render::DiameterTransform& in_d, double u) {
+  std::optional<std::uint64_t> go;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("collisions", 6, flags, ImVec2(0, 220))) return go;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("#");
+  ImGui::TableSetupColumn("hop");
+  ImGui::TableSetupColumn("x / D");
+  ImGui::TableSetupColumn("alpha");
+  ImGui::TableSetupColumn("mode");
+  ImGui::TableSetupColumn("|v| / u*  in, out");
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(s.history().impacts.size()));
+  while (clipper.Step()) {
+    for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+      const explorer::ImpactTrack& t = s.history().impacts[static_cast<std::size_t>(k)];
+      const CollisionRecord& c = t.record.collision;
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      char label[32];
+      std::snprintf(label, sizeof label, "%d", k + 1);
+      if (ImGui::Selectable(label, selected == static_cast<std::size_t>(k),
+                            ImGuiSelectableFlags_SpanAllColumns)) {
+        go = t.position;
+      }
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
+      ImGui::TableSetColumnIndex(2);
+      ImGui::Text("%.2f", in_d.length(c.before.position.x()));
+      ImGui::TableSetColumnIndex(3);
+      if (c.has_geometry) {
+        ImGui::Text("%.1f", degrees(c.impact.alpha));
+      } else {
+        ImGui::TextDisabled("-");
+      }
+      ImGui::TableSetColumnIndex(4);
+      ImGui::TextUnformatted(!c.has_geometry                      ? "takeoff"
+                             : c.impact.mode == ImpactMode::Stick ? "stick"
+                                                                  : "slip");
+      ImGui::TableSetColumnIndex(5);
+      ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
+    }
+  }
+  ImGui::EndTable();
+  return go;
+}
+
 }  // namespace
 
 ExplorerUi::ExplorerUi(std::string font_file, std::string export_directory)
@@ -376,7 +428,8 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
             in_d.length(c.bed.x), in_d.length(c.bed.y));
         row("model", "%s", std::string(bed_model_citation(model)).c_str());
       } else if (c.has_geometry) {
-        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r), in_d.length(c.bed.x), in_d.length(c.bed.y));
+        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
+            in_d.length(c.bed.x), in_d.length(c.bed.y));
       }
       if (track.section) {
         const explorer::SectionTrack& section = s.history().sections[*track.section];
@@ -396,52 +449,8 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
   }
   ImGui::Separator();
   ImGui::Text("All collisions (%zu): click one to go there", s.history().impacts.size());
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("collisions", 6, flags, ImVec2(0, 220))) {
-    ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("#");
-    ImGui::TableSetupColumn("hop");
-    ImGui::TableSetupColumn("x / D");
-    ImGui::TableSetupColumn("alpha");
-    ImGui::TableSetupColumn("mode");
-    ImGui::TableSetupColumn("|v| / u*  in, out");
-    ImGui::TableHeadersRow();
-    ImGuiListClipper clipper;
-    clipper.Begin(static_cast<int>(s.history().impacts.size()));
-    std::optional<std::uint64_t> go;
-    while (clipper.Step()) {
-      for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
-        const explorer::ImpactTrack& t = s.history().impacts[static_cast<std::size_t>(k)];
-        const CollisionRecord& c = t.record.collision;
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        char label[32];
-        std::snprintf(label, sizeof label, "%d", k + 1);
-        if (ImGui::Selectable(label, selected == static_cast<std::size_t>(k),
-                              ImGuiSelectableFlags_SpanAllColumns)) {
-          go = t.position;
-        }
-        ImGui::TableSetColumnIndex(1);
-        ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
-        ImGui::TableSetColumnIndex(2);
-        ImGui::Text("%.2f", in_d.length(c.before.position.x()));
-        ImGui::TableSetColumnIndex(3);
-        if (c.has_geometry) {
-          ImGui::Text("%.1f", degrees(c.impact.alpha));
-        } else {
-          ImGui::TextDisabled("-");
-        }
-        ImGui::TableSetColumnIndex(4);
-        ImGui::TextUnformatted(!c.has_geometry                       ? "takeoff"
-                               : c.impact.mode == ImpactMode::Stick ? "stick"
-                                                                    : "slip");
-        ImGui::TableSetColumnIndex(5);
-        ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
-      }
-    }
-    ImGui::EndTable();
-    if (go) apply(state, s.go_to(*go));
+  if (const std::optional<std::uint64_t> go = collisions_table(s, selected, in_d, u)) {
+    apply(state, s.go_to(*go));
   }
 }
 
