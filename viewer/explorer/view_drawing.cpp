@@ -283,6 +283,69 @@ void draw_cursor_grain(render::Canvas& canvas, const Frame& f, const ViewLayers&
   }
 }
 
+// The collision's numbers in a box at the top left of the page.
+void draw_collision_box(render::Canvas& canvas, const Frame& f, const ImpactTrack& track,
+                        std::size_t number) {
+  const CollisionRecord& c = track.record.collision;
+  const bool implied = c.has_geometry && !has_bed_spheres(model_of(f));
+  const Point bed = f.in_d.centre(c.bed);
+  const double r_b = f.in_d.length(c.bed.r);
+  const Rect page = canvas.transform().page();
+  std::vector<std::string> lines;
+  lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
+                  std::to_string(track.record.hop) + ")");
+  // Symbols and units from the impact's rows (impact_description.hpp), as
+  // the Collision panel and Fig. 7 have them.
+  const ImpactDescription d = describe(c);
+  if (c.has_geometry) {
+    const ImpactRow& alpha = d.at("alpha");
+    lines.push_back(std::string(alpha.symbol) + format(" = %.2f\u00b0", degrees(alpha.number())) +
+                    ", " + std::string(d.at("mode").text()));
+  } else {
+    lines.push_back("fixed take-off " + takeoff_text(segment_of(f, track)) + ", " +
+                    std::string(bed_model_citation(model_of(f))));
+  }
+  // "v- = (vx, vy) m/s, omega- = w rad/s", before and after.
+  for (const auto& [v_key, omega_key] : {std::pair{"velocity_before", "omega_before"},
+                                         std::pair{"velocity", "omega"}}) {
+    const ImpactRow& v = d.at(v_key);
+    const ImpactRow& omega = d.at(omega_key);
+    char line[160];
+    std::snprintf(line, sizeof line, "%s = (%.4f, %.4f) %s, %s = %.1f %s",
+                  moment_symbol(v).c_str(), v.vector().x(), v.vector().y(),
+                  std::string(v.unit).c_str(), moment_symbol(omega).c_str(), omega.number(),
+                  std::string(omega.unit).c_str());
+    lines.push_back(line);
+  }
+  char line[160];
+  if (implied) {
+    std::snprintf(line, sizeof line, "implied bed particle r = %.3f D at x = %.2f D (%s)", r_b,
+                  bed.x, model_name(f).c_str());
+    lines.push_back(line);
+  } else if (c.has_geometry) {
+    std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
+    lines.push_back(line);
+  } else {
+    lines.push_back("no contact geometry: no bed particle, no n, no \u03b1");
+  }
+  const double size = 13.0, row = 17.0;
+  double width = 0.0;
+  for (const std::string& l : lines) width = std::max(width, canvas.text_size(l, size).x);
+  const Rect box{page.x0 + 8.0, page.y0 + 8.0, page.x0 + 20.0 + width,
+                 page.y0 + 14.0 + row * static_cast<double>(lines.size())};
+  const Color box_fill{1.0, 1.0, 1.0, 0.85};
+  const Stroke box_stroke{palette::kBed, 0.8, {}};
+  canvas.page_path({{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}}, true,
+                   &box_stroke, &box_fill);
+  TextStyle body;
+  body.size = size;
+  body.baseline = render::Baseline::Top;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    body.color = k == 0 ? palette::kContact : palette::kInk;
+    canvas.page_text({box.x0 + 6.0, box.y0 + 6.0 + row * static_cast<double>(k)}, lines[k], body);
+  }
+}
+
 void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& layers,
                     const ImpactTrack& track, std::size_t number) {
   const CollisionRecord& c = track.record.collision;
@@ -363,62 +426,7 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
     draw_spin_of(canvas, f, touching_m, 0.2, c.before.omega, palette::kPath, "\u03c9\u207b");
     draw_spin_of(canvas, f, touching_m, 0.45, i.omega_after, palette::kHighlight, "\u03c9\u207a");
   }
-  if (!layers.labels) return;
-  // The collision's numbers in a box at the top left of the page.
-  const Rect page = canvas.transform().page();
-  std::vector<std::string> lines;
-  lines.push_back("collision " + std::to_string(number + 1) + " (end of hop " +
-                  std::to_string(track.record.hop) + ")");
-  // Symbols and units from the impact's rows (impact_description.hpp), as
-  // the Collision panel and Fig. 7 have them.
-  const ImpactDescription d = describe(c);
-  if (c.has_geometry) {
-    const ImpactRow& alpha = d.at("alpha");
-    lines.push_back(std::string(alpha.symbol) + format(" = %.2f\u00b0", degrees(alpha.number())) +
-                    ", " + std::string(d.at("mode").text()));
-  } else {
-    lines.push_back("fixed take-off " + takeoff_text(segment_of(f, track)) + ", " +
-                    std::string(bed_model_citation(model_of(f))));
-  }
-  // "v- = (vx, vy) m/s, omega- = w rad/s", before and after.
-  for (const auto& [v_key, omega_key] : {std::pair{"velocity_before", "omega_before"},
-                                         std::pair{"velocity", "omega"}}) {
-    const ImpactRow& v = d.at(v_key);
-    const ImpactRow& omega = d.at(omega_key);
-    char line[160];
-    std::snprintf(line, sizeof line, "%s = (%.4f, %.4f) %s, %s = %.1f %s",
-                  moment_symbol(v).c_str(), v.vector().x(), v.vector().y(),
-                  std::string(v.unit).c_str(), moment_symbol(omega).c_str(), omega.number(),
-                  std::string(omega.unit).c_str());
-    lines.push_back(line);
-  }
-  char line[160];
-  if (implied) {
-    std::snprintf(line, sizeof line, "implied bed particle r = %.3f D at x = %.2f D (%s)", r_b,
-                  bed.x, model_name(f).c_str());
-    lines.push_back(line);
-  } else if (c.has_geometry) {
-    std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
-    lines.push_back(line);
-  } else {
-    lines.push_back("no contact geometry: no bed particle, no n, no \u03b1");
-  }
-  const double size = 13.0, row = 17.0;
-  double width = 0.0;
-  for (const std::string& l : lines) width = std::max(width, canvas.text_size(l, size).x);
-  const Rect box{page.x0 + 8.0, page.y0 + 8.0, page.x0 + 20.0 + width,
-                 page.y0 + 14.0 + row * static_cast<double>(lines.size())};
-  const Color box_fill{1.0, 1.0, 1.0, 0.85};
-  const Stroke box_stroke{palette::kBed, 0.8, {}};
-  canvas.page_path({{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}}, true,
-                   &box_stroke, &box_fill);
-  TextStyle body;
-  body.size = size;
-  body.baseline = render::Baseline::Top;
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    body.color = k == 0 ? palette::kContact : palette::kInk;
-    canvas.page_text({box.x0 + 6.0, box.y0 + 6.0 + row * static_cast<double>(k)}, lines[k], body);
-  }
+  if (layers.labels) draw_collision_box(canvas, f, track, number);
 }
 
 // A scale bar of a round number of D at the bottom left, and the colour
