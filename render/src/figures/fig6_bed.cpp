@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "saltbed/bed_generator.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/render/glyphs.hpp"
 
 namespace saltbed::render {
 
@@ -27,9 +29,10 @@ void draw_fig6_bed(Canvas& canvas, const FigureContext& context) {
   canvas.push_clip(canvas.transform().page());
   const Stroke mean_level{palette::kSection, 0.8, {4.0, 3.0}};
   canvas.line({-1.0, 0.0}, {kLength + 1.0, 0.0}, mean_level);
-  const Stroke outline{palette::kBed, 0.9, {}};
-  for (const Sphere& s : spheres) canvas.circle({s.x, s.y}, s.r, &outline, &palette::kBedFill);
-  for (const Sphere& s : spheres) canvas.marker({s.x, s.y}, 2.4, palette::kInk);
+  // The bed glyphs with the bed's own scale: lengths in d_mean (= 1).
+  const DiameterTransform in_d_mean(bed.mean_diameter);
+  draw_bed(canvas, in_d_mean, spheres, {{{palette::kBed, 0.9, {}}, palette::kBedFill}, {}});
+  draw_sphere_centres(canvas, in_d_mean, spheres, 2.4, palette::kInk);
   canvas.pop_clip();
   draw_axes(canvas, {"x / d\u0304", 12, false}, {"y / d\u0304", 4, false});
   TextStyle note;

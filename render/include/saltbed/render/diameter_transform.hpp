@@ -9,6 +9,7 @@
 //
 // A coordinate is divided by D, not multiplied by a stored 1/D: the two
 // differ in the last bit, and the golden images were drawn by division.
+// Fig. 6, drawn in units of the mean bed diameter, passes that instead.
 
 #include <Eigen/Core>
 
