@@ -113,218 +113,134 @@ Outcome edit(const ScriptCommand& c, ExplorerState& state, bool toggle) {
   return Outcome::Reported;
 }
 
-// The commands, in the order the unknown-command message lists them: one
-// row each (the table is long, its rows are not).
+// The checks of a number argument's range.
+void check_speed(const ScriptCommand& c) {
+  const double v = number_arg(c, 0);
+  if (v < kMinSpeed || v > kMaxSpeed) {
+    throw InputError("speed must be in [" + shortest_text(kMinSpeed) + ", " +
+                     shortest_text(kMaxSpeed) + "] simulated s per s");
+  }
+}
+void check_zoom(const ScriptCommand& c) {
+  const double v = number_arg(c, 0);
+  if (v < kMinPixelsPerDiameter || v > kMaxPixelsPerDiameter) {
+    throw InputError("zoom must be in [" + shortest_text(kMinPixelsPerDiameter) + ", " +
+                     shortest_text(kMaxPixelsPerDiameter) + "] pixels per D");
+  }
+}
+
+// The commands, in the order the unknown-command message lists them, one
+// row each: name, required and optional argument kinds, the check that
+// needs no session, the action. (Long because it is the table; each row
+// is short.)
 const std::vector<Spec>& specs() {
   using C = const ScriptCommand&;
   using S = ExplorerState&;
   using H = ScriptHost&;
+  using A = Arg;
+  // clang-format off
   static const std::vector<Spec> table = {
-      {"step",
-       {Arg::Integer},
-       {},
-       nullptr,
-       [](C c, S state, H) { return moved_if(state.session->step(integer_arg(c, 0, 0))); }},
-      {"back",
-       {Arg::Count},
-       {},
-       nullptr,
-       [](C c, S state, H) { return moved_if(state.session->step(-integer_arg(c, 0, 0))); }},
-      {"next-collision",
-       {},
-       {Arg::Count},
-       nullptr,
-       [](C c, S state, H) {
-         return moved_if(
-             state.session->next_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1))));
+      {"step", {A::Integer}, {}, nullptr,
+       [](C c, S st, H) { return moved_if(st.session->step(integer_arg(c, 0, 0))); }},
+      {"back", {A::Count}, {}, nullptr,
+       [](C c, S st, H) { return moved_if(st.session->step(-integer_arg(c, 0, 0))); }},
+      {"next-collision", {}, {A::Count}, nullptr,
+       [](C c, S st, H) {
+         const auto count = static_cast<std::uint64_t>(integer_arg(c, 0, 1));
+         return moved_if(st.session->next_collision(count));
        }},
-      {"prev-collision",
-       {},
-       {Arg::Count},
-       nullptr,
-       [](C c, S state, H) {
-         return moved_if(
-             state.session->previous_collision(static_cast<std::uint64_t>(integer_arg(c, 0, 1))));
+      {"prev-collision", {}, {A::Count}, nullptr,
+       [](C c, S st, H) {
+         const auto count = static_cast<std::uint64_t>(integer_arg(c, 0, 1));
+         return moved_if(st.session->previous_collision(count));
        }},
-      {"hop",
-       {Arg::Count},
-       {},
-       nullptr,
-       [](C c, S state, H) {
-         return moved_if(
-             state.session->go_to_hop(static_cast<std::uint64_t>(integer_arg(c, 0, 0))));
+      {"hop", {A::Count}, {}, nullptr,
+       [](C c, S st, H) {
+         return moved_if(st.session->go_to_hop(static_cast<std::uint64_t>(integer_arg(c, 0, 0))));
        }},
-      {"play",
-       {Arg::Number},
-       {},
-       [](C c) {
-         if (number_arg(c, 0) < 0.0) throw InputError("play needs seconds >= 0");
-       },
-       [](C c, S state, H) { return moved_if(state.session->advance_time(number_arg(c, 0))); }},
-      {"speed",
-       {Arg::Number},
-       {},
-       [](C c) {
-         const double v = number_arg(c, 0);
-         if (v < kMinSpeed || v > kMaxSpeed) {
-           throw InputError("speed must be in [" + shortest_text(kMinSpeed) + ", " +
-                            shortest_text(kMaxSpeed) + "] simulated s per s");
-         }
-       },
-       [](C c, S state, H) {
-         state.speed = number_arg(c, 0);
-         return Outcome::Done;
-       }},
-      {"playing",
-       {Arg::Word},
-       {},
-       [](C c) {
-         one_of(c, c.args[0], {"on", "off"});
-       },
-       [](C c, S state, H) {
-         state.playing = c.args[0] == "on";
-         return Outcome::Done;
-       }},
-      {"set",
-       {Arg::Word, Arg::Rest},
-       {},
-       nullptr,
-       [](C c, S state, H) { return edit(c, state, false); }},
-      {"toggle",
-       {Arg::Word},
-       {},
-       [](C c) { Session::effect_value(Effects{}, c.args[0]); },
-       [](C c, S state, H) { return edit(c, state, true); }},
-      {"camera",
-       {Arg::Word},
-       {},
-       [](C c) {
-         one_of(c, c.args[0], {"follow", "free", "fit"});
-       },
-       [](C c, S state, H host) {
+      {"play", {A::Number}, {},
+       [](C c) { if (number_arg(c, 0) < 0.0) throw InputError("play needs seconds >= 0"); },
+       [](C c, S st, H) { return moved_if(st.session->advance_time(number_arg(c, 0))); }},
+      {"speed", {A::Number}, {}, check_speed,
+       [](C c, S st, H) { st.speed = number_arg(c, 0); return Outcome::Done; }},
+      {"playing", {A::Word}, {}, [](C c) { one_of(c, c.args[0], {"on", "off"}); },
+       [](C c, S st, H) { st.playing = c.args[0] == "on"; return Outcome::Done; }},
+      {"set", {A::Word, A::Rest}, {}, nullptr,
+       [](C c, S st, H) { return edit(c, st, false); }},
+      {"toggle", {A::Word}, {}, [](C c) { Session::effect_value(Effects{}, c.args[0]); },
+       [](C c, S st, H) { return edit(c, st, true); }},
+      {"camera", {A::Word}, {}, [](C c) { one_of(c, c.args[0], {"follow", "free", "fit"}); },
+       [](C c, S st, H host) {
          if (c.args[0] == "fit") {
-           state.camera.follow = false;
-           state.fit_current_hop(host.view_page());
+           st.camera.follow = false;
+           st.fit_current_hop(host.view_page());
          } else {
-           state.camera.follow = c.args[0] == "follow";
+           st.camera.follow = c.args[0] == "follow";
          }
          return Outcome::Done;
        }},
-      {"zoom",
-       {Arg::Number},
-       {},
-       [](C c) {
-         const double v = number_arg(c, 0);
-         if (v < kMinPixelsPerDiameter || v > kMaxPixelsPerDiameter) {
-           throw InputError("zoom must be in [" + shortest_text(kMinPixelsPerDiameter) + ", " +
-                            shortest_text(kMaxPixelsPerDiameter) + "] pixels per D");
-         }
-       },
-       [](C c, S state, H) {
-         state.camera.pixels_per_diameter = number_arg(c, 0);
+      {"zoom", {A::Number}, {}, check_zoom,
+       [](C c, S st, H) {
+         st.camera.pixels_per_diameter = number_arg(c, 0);
          return Outcome::Done;
        }},
-      {"centre",
-       {Arg::Number, Arg::Number},
-       {},
-       nullptr,
-       [](C c, S state, H) {
-         state.camera.follow = false;
-         state.camera.centre_x = number_arg(c, 0);
-         state.camera.centre_y = number_arg(c, 1);
+      {"centre", {A::Number, A::Number}, {}, nullptr,
+       [](C c, S st, H) {
+         st.camera.follow = false;
+         st.camera.centre_x = number_arg(c, 0);
+         st.camera.centre_y = number_arg(c, 1);
          return Outcome::Done;
        }},
-      {"pan",
-       {Arg::Number, Arg::Number},
-       {},
-       nullptr,
-       [](C c, S state, H) {
-         state.camera.follow = false;
-         state.camera.centre_x += number_arg(c, 0);
-         state.camera.centre_y += number_arg(c, 1);
+      {"pan", {A::Number, A::Number}, {}, nullptr,
+       [](C c, S st, H) {
+         st.camera.follow = false;
+         st.camera.centre_x += number_arg(c, 0);
+         st.camera.centre_y += number_arg(c, 1);
          return Outcome::Done;
        }},
-      {"layer",
-       {Arg::Word, Arg::Word},
-       {},
+      {"layer", {A::Word, A::Word}, {},
        [](C c) {
          ViewLayers layers;
          layer_by_name(layers, c.args[0]);
          one_of(c, c.args[1], {"on", "off"});
        },
-       [](C c, S state, H) {
-         layer_by_name(state.layers, c.args[0]) = c.args[1] == "on";
+       [](C c, S st, H) {
+         layer_by_name(st.layers, c.args[0]) = c.args[1] == "on";
          return Outcome::Done;
        }},
-      {"panel",
-       {Arg::Word},
-       {},
-       [](C c) { panel_named(c.args[0]); },
-       [](C c, S state, H) {
-         state.panel = panel_named(c.args[0]);
-         return Outcome::Done;
-       }},
-      {"screenshot",
-       {Arg::Path},
-       {},
-       nullptr,
-       [](C c, S, H host) {
-         host.screenshot(c.args[0]);
-         return Outcome::Done;
-       }},
-      {"export",
-       {Arg::Path},
-       {},
-       nullptr,
-       [](C c, S state, H host) {
+      {"panel", {A::Word}, {}, [](C c) { panel_named(c.args[0]); },
+       [](C c, S st, H) { st.panel = panel_named(c.args[0]); return Outcome::Done; }},
+      {"screenshot", {A::Path}, {}, nullptr,
+       [](C c, S, H host) { host.screenshot(c.args[0]); return Outcome::Done; }},
+      {"export", {A::Path}, {}, nullptr,
+       [](C c, S st, H host) {
          const render::Rect page = host.view_page();
-         export_view(c.args[0], page.width(), page.height(), *state.session, state.camera,
-                     state.layers, host.font_file());
+         export_view(c.args[0], page.width(), page.height(), *st.session, st.camera, st.layers,
+                     host.font_file());
          return Outcome::Done;
        }},
-      {"export-csv",
-       {Arg::Path},
-       {},
-       nullptr,
-       [](C c, S state, H) {
-         export_history(c.args[0], *state.session);
-         return Outcome::Done;
-       }},
-      {"dump",
-       {Arg::Path},
-       {},
-       nullptr,
-       [](C c, S state, H) {
+      {"export-csv", {A::Path}, {}, nullptr,
+       [](C c, S st, H) { export_history(c.args[0], *st.session); return Outcome::Done; }},
+      {"dump", {A::Path}, {}, nullptr,
+       [](C c, S st, H) {
          std::ofstream out(c.args[0]);
          if (!out) throw std::runtime_error(c.where() + ": cannot write " + c.args[0]);
-         out << state_json(state) << '\n';
+         out << state_json(st) << '\n';
          return Outcome::Done;
        }},
-      {"frames",
-       {Arg::Count},
-       {},
-       nullptr,
+      {"frames", {A::Count}, {}, nullptr,
        [](C c, S, H host) {
          host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), false);
          return Outcome::Done;
        }},
-      {"measure-frames",
-       {Arg::Count},
-       {},
-       nullptr,
+      {"measure-frames", {A::Count}, {}, nullptr,
        [](C c, S, H host) {
          host.render_frames(static_cast<std::uint64_t>(integer_arg(c, 0, 0)), true);
          return Outcome::Done;
        }},
-      {"quit",
-       {},
-       {},
-       nullptr,
-       [](C, S, H host) {
-         host.request_quit();
-         return Outcome::Done;
-       }},
+      {"quit", {}, {}, nullptr, [](C, S, H host) { host.request_quit(); return Outcome::Done; }},
   };
+  // clang-format on
   return table;
 }
 
