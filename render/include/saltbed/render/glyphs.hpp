@@ -29,7 +29,9 @@ struct DiscStyle {
   std::optional<Color> fill = palette::kBedFill;
 };
 
-// The paper's grain, and the bed spheres as most drawings show them.
+// The grain in the palette's grain colour, its outline `outline_width` pt,
+// its fill that colour at `fill_alpha`. (DiscStyle's defaults are a bed
+// sphere's.)
 inline DiscStyle grain_style(double outline_width, double fill_alpha) {
   return {{palette::kGrain, outline_width, {}}, palette::kGrain.with_alpha(fill_alpha)};
 }
