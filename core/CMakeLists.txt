@@ -34,6 +34,7 @@ add_library(saltbed_core
   src/flight_model.cpp
   src/flight_step.cpp
   src/flow_profile.cpp
+  src/impact_description.cpp
   src/impulse_law.cpp
   src/number_text.cpp
   src/outline.cpp

@@ -15,9 +15,12 @@
 #include "explorer/scene_entries.hpp"
 #include "explorer/view_drawing.hpp"
 #include "gl/imgui_canvas.hpp"
+#include "saltbed/angles.hpp"
 #include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/impact_description.hpp"
 #include "saltbed/number_text.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 
 namespace saltbed::viewer {
 
@@ -46,7 +49,6 @@ const std::size_t kShortcutCount = std::size(kShortcuts);
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Bins of the history panel's histograms.
 constexpr int kHistogramBins = 30;
 
@@ -98,6 +100,121 @@ void plot(const char* title, const std::vector<double>& values, const char* unit
   ImGui::TextDisabled("%.3g ... %.3g %s", lo, hi, unit);
 }
 
+// The rows of one impact in the Collision panel's table. Names, equations
+// and units come from the impact's rows (impact_description.hpp), as the
+// view's box, Fig. 7 and `saltbed collide` have them; lengths are in D,
+// speeds also in u*.
+void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
+                 const render::DiameterTransform& in_d, double u) {
+  const ImpactDescription d = describe(c);
+  const auto with_unit = [&](const char* pattern, std::string_view key) {
+    return std::string(pattern) + " " + std::string(d.at(key).unit);
+  };
+  if (c.has_geometry) {
+    const ImpactRow& alpha = d.at("alpha");
+    row((std::string(alpha.label) + " (" + equation_text(alpha) + ")").c_str(), "%.3f deg",
+        degrees(alpha.number()));
+    const ImpactRow& mode = d.at("mode");
+    text_row(std::string(mode.label).c_str(),
+             (std::string(mode.text()) + " (" + equation_text(mode) + ")").c_str());
+    const Eigen::Vector2d& contact = d.at("contact_point").vector();
+    row(std::string(d.at("contact_point").label).c_str(), "(%.3f, %.3f) D",
+        in_d.length(contact.x()), in_d.length(contact.y()));
+    for (std::string_view key : {"normal", "tangent"}) {
+      const ImpactRow& axis = d.at(key);
+      row(std::string(axis.label).c_str(), "(%.4f, %.4f)", axis.vector().x(), axis.vector().y());
+    }
+  } else {
+    row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, degrees(m.takeoff_angle));
+    row("at", "(%.3f, %.3f) D", in_d.length(c.before.position.x()),
+        in_d.length(c.before.position.y()));
+  }
+  // v, |v| in u*, and (with a contact frame) v_n, v_tau and v_tauC, before then after.
+  for (const char* when : {"before", "after"}) {
+    const bool before = std::string_view(when) == "before";
+    const ImpactRow& v = d.at(before ? "velocity_before" : "velocity");
+    row(plain_name(v).c_str(), with_unit("(%.4f, %.4f)", v.key).c_str(), v.vector().x(),
+        v.vector().y());
+    char speed[48];
+    std::snprintf(speed, sizeof speed, "|%s| %s", std::string(v.label).c_str(), when);
+    row(speed, "%.3f u*", v.vector().norm() / u);
+    if (!c.has_geometry) continue;
+    const ImpactRow& v_n = d.at(before ? "v_n_before" : "v_n_after");
+    const ImpactRow& v_tau = d.at(before ? "v_tau_before" : "v_tau_after");
+    row((std::string(v_n.label) + ", " + std::string(v_tau.label) + " " + when).c_str(),
+        with_unit("%.4f, %.4f", v_n.key).c_str(), v_n.number(), v_tau.number());
+    if (before) {
+      const ImpactRow& v_c = d.at("v_tau_contact_before");
+      row(plain_name(v_c).c_str(), with_unit("%.4f", v_c.key).c_str(), v_c.number());
+    }
+  }
+  const ImpactRow& omega = d.at("omega");
+  row((std::string(omega.label) + " before, after").c_str(),
+      with_unit("%.1f, %.1f", omega.key).c_str(), d.at("omega_before").number(),
+      omega.number());
+  if (c.has_geometry) {
+    const ImpactRow& normal = d.at("normal_impulse");
+    const ImpactRow& tangential = d.at("tangential_impulse");
+    row((std::string(normal.label) + ", " + std::string(tangential.label)).c_str(),
+        with_unit("%.3g, %.3g", normal.key).c_str(), normal.number(), tangential.number());
+  }
+  const double energy_before = d.at("energy_before").number();
+  row("energy after/before", "%.4f",
+      energy_before > 0 ? d.at("energy_after").number() / energy_before : 0.0);
+}
+
+// The table of every collision computed, the selected one highlighted;
+// the position of the row clicked, if one was.
+std::optional<std::uint64_t> collisions_table(const Session& s, std::optional<std::size_t> selected,
+                                              const render::DiameterTransform& in_d, double u) {
+  std::optional<std::uint64_t> go;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("collisions", 6, flags, ImVec2(0, 220))) return go;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("#");
+  ImGui::TableSetupColumn("hop");
+  ImGui::TableSetupColumn("x / D");
+  ImGui::TableSetupColumn("alpha");
+  ImGui::TableSetupColumn("mode");
+  ImGui::TableSetupColumn("|v| / u*  in, out");
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(s.history().impacts.size()));
+  while (clipper.Step()) {
+    for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+      const explorer::ImpactTrack& t = s.history().impacts[static_cast<std::size_t>(k)];
+      const CollisionRecord& c = t.record.collision;
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      char label[32];
+      std::snprintf(label, sizeof label, "%d", k + 1);
+      if (ImGui::Selectable(label, selected == static_cast<std::size_t>(k),
+                            ImGuiSelectableFlags_SpanAllColumns)) {
+        go = t.position;
+      }
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
+      ImGui::TableSetColumnIndex(2);
+      ImGui::Text("%.2f", in_d.length(c.before.position.x()));
+      ImGui::TableSetColumnIndex(3);
+      if (c.has_geometry) {
+        ImGui::Text("%.1f", degrees(c.impact.alpha));
+      } else {
+        ImGui::TextDisabled("-");
+      }
+      ImGui::TableSetColumnIndex(4);
+      ImGui::TextUnformatted(!c.has_geometry                      ? "takeoff"
+                             : c.impact.mode == ImpactMode::Stick ? "stick"
+                                                                  : "slip");
+      ImGui::TableSetColumnIndex(5);
+      ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
+    }
+  }
+  ImGui::EndTable();
+  return go;
+}
+
 }  // namespace
 
 ExplorerUi::ExplorerUi(std::string font_file, std::string export_directory)
@@ -122,9 +239,9 @@ void ExplorerUi::build(ExplorerState& state, const ImFont& font, float width, fl
   view_page_ = {0.0, 0.0, std::max(1.0, double(width) - kSidePanelWidth),
                 std::max(1.0, double(height) - kTransportBarHeight)};
   if (state.camera.follow) {
-    const double D = state.session->scene().particle.diameter;
-    const Eigen::Vector2d p = state.session->cursor().state().position / D;
-    state.camera.keep_in_view(view_page_, p.x(), p.y());
+    const render::DiameterTransform in_d(state.session->scene().particle.diameter);
+    const render::Point p = in_d.point(state.session->cursor().state().position);
+    state.camera.keep_in_view(view_page_, p.x, p.y);
   }
   if (interactive) shortcuts(state);
 
@@ -255,16 +372,16 @@ void ExplorerUi::side_panel(ExplorerState& state) {
   if (state.panel != shown_panel_) select_frames_ = 2;
   if (ImGui::BeginTabBar("panels")) {
     const char* titles[] = {"Collision", "Scene", "Numerics", "History", "Help"};
-    for (std::size_t k = 0; k < std::size(explorer::kPanelNames); ++k) {
-      const bool select = select_frames_ > 0 && state.panel == explorer::kPanelNames[k];
+    for (std::size_t k = 0; k < std::size(explorer::kPanels); ++k) {
+      const bool select = select_frames_ > 0 && state.panel == explorer::kPanels[k];
       if (ImGui::BeginTabItem(titles[k], nullptr, select ? ImGuiTabItemFlags_SetSelected : 0)) {
-        if (select_frames_ == 0) state.panel = explorer::kPanelNames[k];
-        switch (k) {
-          case 0: collision_panel(state); break;
-          case 1: scene_panel(state); break;
-          case 2: numerics_panel(state); break;
-          case 3: history_panel(state); break;
-          default: help_panel(); break;
+        if (select_frames_ == 0) state.panel = explorer::kPanels[k];
+        switch (explorer::kPanels[k]) {
+          case explorer::Panel::Collision: collision_panel(state); break;
+          case explorer::Panel::Scene: scene_panel(state); break;
+          case explorer::Panel::Numerics: numerics_panel(state); break;
+          case explorer::Panel::History: history_panel(state); break;
+          case explorer::Panel::Help: help_panel(); break;
         }
         ImGui::EndTabItem();
       }
@@ -287,13 +404,12 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
   Session& s = *state.session;
   const std::optional<std::size_t> selected = s.selected_impact();
   const double u = s.segment_at(s.position()).model.shear_velocity();
-  const double D = s.scene().particle.diameter;
+  const render::DiameterTransform in_d(s.scene().particle.diameter);  // lengths in D
   if (!selected) {
     ImGui::TextWrapped("No collision yet: press N for the first one.");
   } else {
     const explorer::ImpactTrack& track = s.history().impacts[*selected];
     const CollisionRecord& c = track.record.collision;
-    const ImpactResult& i = c.impact;
     // The hop's segment: the impact's position is the next hop's take-off.
     const explorer::Segment& segment = s.segment_at(track.position - 1);
     const BedModel model = segment.scene.bed_model.model;
@@ -307,103 +423,36 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 150.0f);
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
-      if (c.has_geometry) {
-        row("alpha (eq. 4)", "%.3f deg", i.alpha * kRadToDeg);
-        text_row("impulse law", i.mode == ImpactMode::Stick ? "stick (eqs. 9)" : "slip (eqs. 10)");
-        row("contact point", "(%.3f, %.3f) D", i.contact_point.x() / D, i.contact_point.y() / D);
-        row("n", "(%.4f, %.4f)", i.normal.x(), i.normal.y());
-        row("tau", "(%.4f, %.4f)", i.tangent.x(), i.tangent.y());
-      } else {
-        const BedModelParameters& m = segment.scene.bed_model;
-        row("take-off", "%.3g u* at %.3g deg", m.takeoff_speed_ratio, m.takeoff_angle * kRadToDeg);
-        row("at", "(%.3f, %.3f) D", c.before.position.x() / D, c.before.position.y() / D);
-      }
-      row("v before", "(%.4f, %.4f) m/s", c.before.velocity.x(), c.before.velocity.y());
-      row("|v| before", "%.3f u*", c.before.velocity.norm() / u);
-      if (c.has_geometry) {
-        row("v_n, v_tau before", "%.4f, %.4f m/s", i.v_n_before, i.v_tau_before);
-        row("v_tauC before", "%.4f m/s", i.v_tau_contact_before);
-      }
-      row("v after", "(%.4f, %.4f) m/s", i.velocity_after.x(), i.velocity_after.y());
-      row("|v| after", "%.3f u*", i.velocity_after.norm() / u);
-      if (c.has_geometry) row("v_n, v_tau after", "%.4f, %.4f m/s", i.v_n_after, i.v_tau_after);
-      row("omega before, after", "%.1f, %.1f rad/s", c.before.omega, i.omega_after);
-      if (c.has_geometry) {
-        row("I_n, I_tau", "%.3g, %.3g N s", i.normal_impulse, i.tangential_impulse);
-      }
-      row("energy after/before", "%.4f", i.energy_before > 0 ? i.energy_after / i.energy_before : 0.0);
+      impact_rows(c, segment.scene.bed_model, in_d, u);
       if (c.has_geometry && !has_bed_spheres(model)) {
         // Nino & Garcia, Loukertchenko et al.: the particle the draw implies.
-        row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D,
-            c.bed.y / D);
+        row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
+            in_d.length(c.bed.x), in_d.length(c.bed.y));
         row("model", "%s", std::string(bed_model_citation(model)).c_str());
       } else if (c.has_geometry) {
-        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", c.bed.r / D, c.bed.x / D, c.bed.y / D);
+        row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
+            in_d.length(c.bed.x), in_d.length(c.bed.y));
       }
       if (track.section) {
         const explorer::SectionTrack& section = s.history().sections[*track.section];
         row("section", "%llu, built at x = %.2f D",
-            static_cast<unsigned long long>(section.number), section.anchor_x / D);
+            static_cast<unsigned long long>(section.number), in_d.length(section.anchor_x));
         if (model == BedModel::Kharlamov) {
           row("start segment l", "%.3f D (eq. 5)",
-              (section.start_segment.hi - section.start_segment.lo) / D);
+              in_d.length(section.start_segment.hi - section.start_segment.lo));
         } else {
           text_row("start segment l", "none: one lattice for the trajectory");
         }
       }
       // Only a section built under the grain can overlap it.
-      if (track.section) row("penetration", "%.3g D", track.record.penetration / D);
+      if (track.section) row("penetration", "%.3g D", in_d.length(track.record.penetration));
       ImGui::EndTable();
     }
   }
   ImGui::Separator();
   ImGui::Text("All collisions (%zu): click one to go there", s.history().impacts.size());
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("collisions", 6, flags, ImVec2(0, 220))) {
-    ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("#");
-    ImGui::TableSetupColumn("hop");
-    ImGui::TableSetupColumn("x / D");
-    ImGui::TableSetupColumn("alpha");
-    ImGui::TableSetupColumn("mode");
-    ImGui::TableSetupColumn("|v| / u*  in, out");
-    ImGui::TableHeadersRow();
-    ImGuiListClipper clipper;
-    clipper.Begin(static_cast<int>(s.history().impacts.size()));
-    std::optional<std::uint64_t> go;
-    while (clipper.Step()) {
-      for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
-        const explorer::ImpactTrack& t = s.history().impacts[static_cast<std::size_t>(k)];
-        const CollisionRecord& c = t.record.collision;
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        char label[32];
-        std::snprintf(label, sizeof label, "%d", k + 1);
-        if (ImGui::Selectable(label, selected == static_cast<std::size_t>(k),
-                              ImGuiSelectableFlags_SpanAllColumns)) {
-          go = t.position;
-        }
-        ImGui::TableSetColumnIndex(1);
-        ImGui::Text("%llu", static_cast<unsigned long long>(t.record.hop));
-        ImGui::TableSetColumnIndex(2);
-        ImGui::Text("%.2f", c.before.position.x() / D);
-        ImGui::TableSetColumnIndex(3);
-        if (c.has_geometry) {
-          ImGui::Text("%.1f", c.impact.alpha * kRadToDeg);
-        } else {
-          ImGui::TextDisabled("-");
-        }
-        ImGui::TableSetColumnIndex(4);
-        ImGui::TextUnformatted(!c.has_geometry                       ? "takeoff"
-                               : c.impact.mode == ImpactMode::Stick ? "stick"
-                                                                    : "slip");
-        ImGui::TableSetColumnIndex(5);
-        ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
-      }
-    }
-    ImGui::EndTable();
-    if (go) apply(state, s.go_to(*go));
+  if (const std::optional<std::uint64_t> go = collisions_table(s, selected, in_d, u)) {
+    apply(state, s.go_to(*go));
   }
 }
 
@@ -598,13 +647,13 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
     ImGui::TextWrapped("%s", ref.message.c_str());
     return;
   }
-  const double D = segment.scene.particle.diameter;
+  const render::DiameterTransform in_d(segment.scene.particle.diameter);
   const double u = segment.model.shear_velocity();
   if (ImGui::BeginTable("reference", 2, ImGuiTableFlags_RowBg)) {
-    row("hop length", "%.2e D", ref.length_error / D);
-    row("apex height", "%.2e D", ref.apex_error / D);
+    row("hop length", "%.2e D", in_d.length(ref.length_error));
+    row("apex height", "%.2e D", in_d.length(ref.apex_error));
     if (ref.has_geometry) {
-      row("impact angle", "%.2e deg", ref.alpha_error * kRadToDeg);
+      row("impact angle", "%.2e deg", degrees(ref.alpha_error));
     } else {
       text_row("impact angle", "none (fixed take-off)");
     }
@@ -621,12 +670,12 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
 
 void ExplorerUi::history_panel(ExplorerState& state) {
   Session& s = *state.session;
-  const double D = s.scene().particle.diameter;
+  const render::DiameterTransform in_d(s.scene().particle.diameter);
   std::vector<double> lengths, apexes, angles;
   for (const explorer::HopTrack& hop : s.history().hops) {
     if (!hop.ended || hop.end_position > s.position()) continue;
-    lengths.push_back(hop.record.length() / D);
-    apexes.push_back(hop.record.apex_y / D);
+    lengths.push_back(in_d.length(hop.record.length()));
+    apexes.push_back(in_d.length(hop.record.apex_y));
   }
   std::size_t takeoffs = 0;
   for (const explorer::ImpactTrack& impact : s.history().impacts) {
@@ -636,7 +685,7 @@ void ExplorerUi::history_panel(ExplorerState& state) {
       ++takeoffs;
       continue;
     }
-    angles.push_back(impact.record.collision.impact.alpha * kRadToDeg);
+    angles.push_back(degrees(impact.record.collision.impact.alpha));
   }
   ImGui::Text("Up to the cursor:");
   plot("hop length", lengths, "D");
@@ -733,9 +782,9 @@ void ExplorerUi::shortcuts(ExplorerState& state) {
     state.fit_current_hop(view_page_);
   }
   for (int k = 0; k < 5; ++k) {
-    if (pressed('1' + k)) state.panel = explorer::kPanelNames[k];
+    if (pressed('1' + k)) state.panel = explorer::kPanels[k];
   }
-  if (pressed('H') || ImGui::IsKeyPressed(kGlfwKeyF1, false)) state.panel = "help";
+  if (pressed('H') || ImGui::IsKeyPressed(kGlfwKeyF1, false)) state.panel = explorer::Panel::Help;
   if (pressed('E')) export_view(state, "png");
   if (pressed('C')) export_csv(state);
   if (pressed('Q') || pressed_key(ImGuiKey_Escape)) quit_requested_ = true;

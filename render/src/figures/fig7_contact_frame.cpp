@@ -22,18 +22,25 @@
 #include <string_view>
 #include <vector>
 
+#include "saltbed/angles.hpp"
 #include "saltbed/flight_model.hpp"
+#include "saltbed/impact_description.hpp"
 #include "saltbed/impulse_law.hpp"
+#include "saltbed/render/contact_frame.hpp"
+#include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/render/glyphs.hpp"
 #include "saltbed/saltation.hpp"
 
 namespace saltbed::render {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kAlphaLow = 25.0 * kDegree;
-constexpr double kAlphaHigh = 35.0 * kDegree;
+constexpr double kAlphaLow = radians(25.0);
+constexpr double kAlphaHigh = radians(35.0);
+
+// The drawing's width is the page's less this (pt): the numbers' column.
+constexpr double kTextWidth = 168.0;
 
 // Keeps the first impact with alpha in [kAlphaLow, kAlphaHigh].
 class FirstObliqueImpact final : public SaltationObserver {
@@ -74,32 +81,19 @@ std::string with_minus(const std::string& s) {
   return out;
 }
 
-// A curved arrow around `centre` from angle `from` to `to` (rad, world),
-// its head at `to`: the sense of a spin.
-void spin_arrow(Canvas& canvas, Point centre, double radius, double from, double to,
-                const Stroke& stroke, const std::string& label) {
-  const double head = 0.18 * (to > from ? 1.0 : -1.0);  // rad of arc under the head
-  canvas.arc(centre, radius, from, to - head, stroke);
-  canvas.arrow({centre.x + radius * std::cos(to - head), centre.y + radius * std::sin(to - head)},
-               {centre.x + radius * std::cos(to), centre.y + radius * std::sin(to)}, stroke, 6.0);
-  const double middle = 0.5 * (from + to);
-  TextStyle style;
-  style.size = 9.0;
-  style.color = stroke.color;
-  style.align = Align::Middle;
-  style.baseline = Baseline::Middle;
-  const Point at{centre.x + radius * std::cos(middle), centre.y + radius * std::sin(middle)};
-  canvas.label(at, label, style, 9.0 * std::cos(middle), -9.0 * std::sin(middle));
-}
+// What the figure shows: the state before, the sphere struck, the impact,
+// and where they came from (the footnote).
+struct ShownImpact {
+  GrainState before;
+  Sphere bed;
+  ImpactResult impact;
+  std::string source;
+};
 
-}  // namespace
-
-void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
-  Scene scene = context.scene;
-  scene.seed = context.seed;
-  scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
-  const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+// The impact the figure shows: the first oblique impact of trajectory 0,
+// or the chosen state when none of its first hops has one.
+ShownImpact shown_impact(const Scene& scene, const SaltationSetup& setup, const FlightModel& model,
+                         std::uint64_t seed) {
   FirstObliqueImpact observer;
   std::string source;
   GrainState before;
@@ -110,7 +104,6 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   } catch (const std::exception&) {
     observer.found.reset();  // a scene the saltation engine rejects: the chosen state below
   }
-  const double D = scene.particle.diameter;
   const double r = setup.grain().radius;
   if (observer.found) {
     const CollisionRecord& c = observer.found->collision;
@@ -121,14 +114,14 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     before.position = impact.contact_point + r * impact.normal;
     char text[120];
     std::snprintf(text, sizeof text, "scene \"%s\", seed %llu, trajectory 0, impact ending hop %llu",
-                  scene.name.c_str(), static_cast<unsigned long long>(context.seed),
+                  scene.name.c_str(), static_cast<unsigned long long>(seed),
                   static_cast<unsigned long long>(observer.found->hop));
     source = text;
   } else {
     // A grain of the scene on a bed sphere of the mean size at alpha = 30
     // degrees, at a typical saltation impact velocity with topspin.
     bed = {0.0, 0.0, 0.5 * scene.bed.mean_diameter};
-    const double alpha = 30.0 * kDegree;
+    const double alpha = radians(30.0);
     const Eigen::Vector2d n(-std::sin(alpha), std::cos(alpha));
     before.position = (r + bed.r) * n;
     before.velocity = {0.25, -0.08};
@@ -136,14 +129,48 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     impact = resolve_impact(before, setup.grain(), bed, setup.impact());
     source = "chosen state: \u03b1 = 30\u00b0, v\u207b = (0.25, \u22120.08) m/s, \u03c9\u207b = \u221260 rad/s";
   }
+  return {before, bed, impact, source};
+}
 
-  // In units of D.
-  const auto u = [D](const Eigen::Vector2d& p) { return Point{p.x() / D, p.y() / D}; };
-  const Point B{bed.x / D, bed.y / D};
-  const double rb = bed.r / D;
-  const double rr = r / D;
-  const Point G = u(before.position);
-  const Point C = u(impact.contact_point);
+// The contact frame as Fig. 7 draws it: n and tau in the section colour,
+// `arrow_length` D long, labelled on the tau side (n at its middle); the
+// vertical up to above the grain centre, the angle under the arrows and
+// labelled "α" only; the centre line and the contact plane.
+ContactFrameStyle fig7_frame_style(double arrow_length) {
+  ContactFrameStyle frame;
+  frame.arrow_length = arrow_length;
+  frame.arrow = {palette::kSection, 1.5, {}};
+  frame.arrow_label = {10.0, palette::kSection, Align::Middle, Baseline::Middle, 0.0};
+  frame.n_label_at = ContactFrameStyle::NLabelAt::Middle;
+  frame.label_offset = {0.0, 0.0};
+  frame.label_tau_gap = 9.0;
+  frame.vertical_to = ContactFrameStyle::VerticalTo::AboveGrainCentre;
+  frame.vertical = {palette::kInk, 0.7, {4.0, 2.5}};
+  frame.arc_radius = 0.64;
+  frame.arc = {palette::kInk, 0.9, {}};
+  frame.arc_label_value = false;
+  frame.arc_label_size = 10.0;
+  frame.angle_over_arrows = false;
+  frame.centre_line = Stroke{palette::kInk, 0.9, {}};
+  frame.contact_plane = Stroke{palette::kInk, 0.6, {1.5, 2.0}};
+  frame.contact_markers = {{5.0, palette::kContact}};
+  return frame;
+}
+
+// The drawing on the left: the two spheres, the contact frame, the
+// velocities and the spins, to scale in D.
+void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, double r) {
+  const GrainState& before = shown.before;
+  const Sphere& bed = shown.bed;
+  const ImpactResult& impact = shown.impact;
+  const double text_width = kTextWidth;
+  // In units of D, for the extent of the drawing; the glyphs take metres.
+  const DiameterTransform in_d(D);
+  const Point B = in_d.centre(bed);
+  const double rb = in_d.length(bed.r);
+  const double rr = in_d.length(r);
+  const Point G = in_d.point(before.position);
+  const Point C = in_d.point(impact.contact_point);
   const Eigen::Vector2d n = impact.normal;
   const Eigen::Vector2d tau = impact.tangent;
   // Velocities drawn at the grain centre, 1 D per 0.25 m/s: v- ends at the
@@ -161,7 +188,6 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   draw_title(canvas, "Fig. 7  The contact frame C\u03c4n: \u03b1 (eq. 4), the impulse law (eqs. 7\u201311)");
 
   // The drawing on the left, the numbers on the right.
-  const double text_width = 168.0;
   const Rect area{10.0, 28.0, canvas.width() - text_width - 8.0, canvas.height() - 24.0};
   double x0 = std::min({B.x - rb, G.x - rr, v_in.x, v_out.x, C.x - 0.3}) - 0.35;
   double x1 = std::max({B.x + rb, G.x + rr, v_in.x, v_out.x, tau_tip.x}) + 0.35;
@@ -169,47 +195,23 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   double y1 = std::max({G.y + rr, v_in.y, v_out.y, n_tip.y, B.y + 1.5 * (rb + rr)}) + 0.3;
   canvas.set_transform(Transform({x0, y0, x1, y1}, area, true));
 
-  // The two spheres.
-  const Stroke bed_outline{palette::kBed, 1.0, {}};
-  canvas.circle(B, rb, &bed_outline, &palette::kBedFill);
-  const Stroke grain_outline{palette::kGrain, 1.2, {}};
-  const Color grain_fill = palette::kGrain.with_alpha(0.25);
-  canvas.circle(G, rr, &grain_outline, &grain_fill);
+  // The two spheres and their centres.
+  draw_sphere(canvas, in_d, bed, {{palette::kBed, 1.0, {}}, palette::kBedFill});
+  draw_grain(canvas, in_d, before.position, r, grain_style(1.2, 0.25));
   canvas.marker(B, 3.0, palette::kInk);
   canvas.marker(G, 3.0, palette::kInk);
+
+  // The contact frame: the vertical through the bed centre, the centre
+  // line B-G and alpha between them (eq. 4: alpha = atan2(x_b - x, y - y_b),
+  // the angle of n from the vertical, positive with the bed sphere
+  // downstream); the contact plane upstream of C only (downstream it lies
+  // under the tau arrow); n and tau from C, labelled on the tau side.
+  draw_contact_frame(canvas, in_d, contact_geometry(impact, bed, before.position),
+                     fig7_frame_style(kUnit));
 
   TextStyle label;
   label.size = 9.0;
   label.baseline = Baseline::Middle;
-  // The vertical through the bed centre, the centre line B-G and alpha
-  // between them (eq. 4: alpha = atan2(x_b - x, y - y_b), the angle of n
-  // from the vertical, positive with the bed sphere downstream).
-  const Stroke vertical{palette::kInk, 0.7, {4.0, 2.5}};
-  const double vertical_top = G.y + 0.35;
-  canvas.line(B, {B.x, vertical_top}, vertical);
-  const Stroke centre_line{palette::kInk, 0.9, {}};
-  canvas.line(B, G, centre_line);
-  const double up = 0.5 * std::numbers::pi;
-  const Stroke angle{palette::kInk, 0.9, {}};
-  canvas.arc(B, 0.32 * rb / 0.5, up, up + impact.alpha, angle, "\u03b1", 10.0);
-  // The tangent line through C, the contact plane (upstream of C only:
-  // downstream it lies under the tau arrow).
-  const Stroke plane{palette::kInk, 0.6, {1.5, 2.0}};
-  canvas.line({C.x - 0.9 * tau.x(), C.y - 0.9 * tau.y()}, C, plane);
-
-  // n and tau from C.
-  const Stroke frame{palette::kSection, 1.5, {}};
-  canvas.arrow(C, n_tip, frame, 7.0);
-  canvas.arrow(C, tau_tip, frame, 7.0);
-  TextStyle frame_label = label;
-  frame_label.color = palette::kSection;
-  frame_label.size = 10.0;
-  frame_label.align = Align::Middle;
-  // n beside its arrow on the tau side; tau past its tip.
-  const Point n_mid{0.5 * (C.x + n_tip.x), 0.5 * (C.y + n_tip.y)};
-  canvas.label(n_mid, "n", frame_label, 9.0 * tau.x(), -9.0 * tau.y());
-  canvas.label(tau_tip, "\u03c4", frame_label, 9.0 * tau.x(), -9.0 * tau.y());
-  canvas.marker(C, 5.0, palette::kContact);
   // C below the contact point, between the centre line and the tangent.
   const Eigen::Vector2d c_dir = Eigen::Vector2d(-n.x() - 0.7 * tau.x(), n.y() + 0.7 * tau.y()).normalized();
   TextStyle c_label = label;
@@ -222,38 +224,37 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   canvas.label(B, "bed sphere", centre_label, 0.0, 9.0);
   canvas.label({G.x - 0.45 * rr, G.y + 0.5 * rr}, "grain", centre_label);
 
-  // The velocities at the grain centre.
-  const Stroke v_before{palette::kPath, 1.4, {}};
-  const Stroke v_after{palette::kHighlight, 1.4, {}};
-  canvas.arrow(v_in, G, v_before, 7.0);
-  canvas.arrow(G, v_out, v_after, 7.0);
-  TextStyle v_label = label;
-  v_label.color = palette::kPath;
-  v_label.align = Align::End;
-  canvas.label(v_in, "v\u207b", v_label, -3.0, 0.0);
-  v_label.color = palette::kHighlight;
-  v_label.align = Align::Start;
-  canvas.label(v_out, "v\u207a", v_label, 3.0, 0.0);
+  // The velocities at the grain centre, 1 D per 0.25 m/s (the style's
+  // default), labelled at their far ends.
+  draw_velocity_arrows(canvas, in_d, before.position, before.velocity, impact.velocity_after,
+                       VelocityArrowsStyle{});
 
   // The spin before and after as curved arrows around the grain, on the
   // upstream-lower and the upper side, away from the velocity arrows; the
   // arc shows the sense (counterclockwise positive), the text the value.
-  const double spin_radius = rr + 0.12;
-  const Stroke spin_before{palette::kPath, 1.1, {}};
-  const Stroke spin_after{palette::kHighlight, 1.1, {}};
   const double pi = std::numbers::pi;
+  SpinStyle spin;
   if (before.omega != 0.0) {
     const bool ccw = before.omega > 0.0;
-    spin_arrow(canvas, G, spin_radius, ccw ? 1.05 * pi : 1.45 * pi, ccw ? 1.45 * pi : 1.05 * pi,
-               spin_before, "\u03c9\u207b");
+    spin.stroke = {palette::kPath, 1.1, {}};
+    draw_spin(canvas, in_d, before.position, r, 0.0, ccw ? 1.05 * pi : 1.45 * pi,
+              ccw ? 1.45 * pi : 1.05 * pi, "\u03c9\u207b", spin);
   }
   if (impact.omega_after != 0.0) {
     const bool ccw = impact.omega_after > 0.0;
-    spin_arrow(canvas, G, spin_radius, ccw ? 0.45 * pi : 0.8 * pi, ccw ? 0.8 * pi : 0.45 * pi,
-               spin_after, "\u03c9\u207a");
+    spin.stroke = {palette::kHighlight, 1.1, {}};
+    draw_spin(canvas, in_d, before.position, r, 0.0, ccw ? 0.45 * pi : 0.8 * pi,
+              ccw ? 0.8 * pi : 0.45 * pi, "\u03c9\u207a", spin);
   }
 
-  // The numbers of the impact.
+}
+
+// The numbers of the impact on the right, from its rows (describe).
+void draw_impact_numbers(Canvas& canvas, const Scene& scene, const ShownImpact& shown) {
+  const GrainState& before = shown.before;
+  const ImpactResult& impact = shown.impact;
+  const double D = scene.particle.diameter;
+  const double text_width = kTextWidth;
   const GrainInertia& inertia = impact.inertia;
   const double e = scene.collision.restitution;
   const double stick_limit =
@@ -291,8 +292,13 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
     canvas.page_text({tx + 128.0, ty}, unit, text);
     ty += 12.0;
   };
+  // Symbols, equations and units from the impact's rows
+  // (impact_description.hpp), as the explorer and `saltbed collide` have them.
+  const ImpactDescription d = describe(impact, before);
+  const ImpactRow& alpha = d.at("alpha");
   char line[160];
-  std::snprintf(line, sizeof line, "\u03b1 = %.1f\u00b0 (eq. 4)", impact.alpha / kDegree);
+  std::snprintf(line, sizeof line, "%s = %.1f\u00b0 (%s)", std::string(alpha.symbol).c_str(),
+                degrees(alpha.number()), equation_text(alpha).c_str());
   row(line);
   gap();
   TextStyle head = text;
@@ -300,20 +306,30 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   canvas.page_text({tx + 76.0, ty}, "before", [&] { TextStyle h = head; h.align = Align::End; return h; }());
   canvas.page_text({tx + 124.0, ty}, "after", [&] { TextStyle h = head; h.align = Align::End; return h; }());
   ty += 12.0;
-  value_row("v_n", impact.v_n_before, impact.v_n_after, "%.3f", "m/s");
-  value_row("v_\u03c4", impact.v_tau_before, impact.v_tau_after, "%.3f", "m/s");
-  value_row("v_\u03c4C", impact.v_tau_contact_before, impact.v_tau_contact_after, "%.3f", "m/s");
-  value_row("\u03c9", before.omega, impact.omega_after, "%.0f", "rad/s");
+  // Each quantity's row before and after the impact.
+  const auto before_after = [&](std::string_view before_key, std::string_view after_key,
+                                const char* format) {
+    const ImpactRow& b = d.at(before_key);
+    value_row(std::string(b.symbol), b.number(), d.at(after_key).number(), format,
+              std::string(b.unit));
+  };
+  before_after("v_n_before", "v_n_after", "%.3f");
+  before_after("v_tau_before", "v_tau_after", "%.3f");
+  before_after("v_tau_contact_before", "v_tau_contact_after", "%.3f");
+  before_after("omega_before", "omega", "%.0f");
   gap();
   std::snprintf(line, sizeof line, "|v_\u03c4C\u207b / v_n\u207b| = %.2f %s %.2f", ratio,
                 ratio <= stick_limit ? "\u2264" : ">", stick_limit);
   row(line);
-  std::snprintf(line, sizeof line, "= f_s(1+e)/(aJ), eq. 8: %s",
-                std::string(impact_mode_name(impact.mode)).c_str());
+  const ImpactRow& mode = d.at("mode");
+  std::snprintf(line, sizeof line, "= f_s(1+e)/(aJ), eq. 8: %s", std::string(mode.text()).c_str());
   row(line);
-  row(impact.mode == ImpactMode::Stick ? "impulses, eq. 10:" : "impulses, eq. 11:");
-  row("I_n = " + with_minus(scientific(impact.normal_impulse)) + " N s");
-  row("I_\u03c4 = " + with_minus(scientific(impact.tangential_impulse)) + " N s");
+  row("impulses, " + equation_text(mode) + ":");
+  for (std::string_view key : {"normal_impulse", "tangential_impulse"}) {
+    const ImpactRow& impulse = d.at(key);
+    row(std::string(impulse.symbol) + " = " + with_minus(scientific(impulse.number())) + " " +
+        std::string(impulse.unit));
+  }
   gap();
   std::snprintf(line, sizeof line, "e = %.2f, f_k = %.2f, f_s = %.2f", e,
                 scene.collision.kinetic_friction, scene.collision.static_friction);
@@ -322,11 +338,25 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   row(line);
   row("velocity arrows 1 D = 0.25 m/s");
 
+}
+
+}  // namespace
+
+void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
+  Scene scene = context.scene;
+  scene.seed = context.seed;
+  scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
+  const SaltationSetup setup(scene);
+  const FlightModel model(scene);
+  const ShownImpact shown = shown_impact(scene, setup, model, context.seed);
+  draw_contact_drawing(canvas, shown, scene.particle.diameter, setup.grain().radius);
+  draw_impact_numbers(canvas, scene, shown);
+
   TextStyle foot;
   foot.size = 7.5;
   foot.color = palette::kBed;
   foot.baseline = Baseline::Bottom;
-  canvas.page_text({10.0, canvas.height() - 8.0}, source, foot);
+  canvas.page_text({10.0, canvas.height() - 8.0}, shown.source, foot);
 }
 
 }  // namespace saltbed::render
