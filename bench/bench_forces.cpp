@@ -11,6 +11,7 @@
 #include "saltbed/basset.hpp"
 #include "saltbed/drag_law.hpp"
 #include "saltbed/flight_model.hpp"
+#include "saltbed/scene_flight.hpp"
 
 namespace {
 
@@ -60,7 +61,7 @@ saltbed::FlightState mid_flight() {
 // Argument 0: the set of effects; argument 1: Basset points (window and tail each).
 void BM_Rate(benchmark::State& state) {
   const Effects effects = effects_of(state.range(0));
-  const saltbed::FlightModel model(scene_with(effects));
+  const saltbed::FlightModel model(saltbed::flight_parameters(scene_with(effects)));
   const auto points = static_cast<int>(state.range(1));
   constexpr double kStep = 1e-5;  // s between stored points
   saltbed::BassetOptions options;

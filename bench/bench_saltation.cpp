@@ -30,7 +30,7 @@ void BM_Hop(benchmark::State& state) {
   scene.numerics.step = 1e-4;
   scene.run.hops = 100;
   const saltbed::SaltationSetup setup(scene);
-  const saltbed::FlightModel model(scene);
+  const saltbed::FlightModel model(setup.flight());
   saltbed::SaltationObserver observer;
   std::uint64_t hops = 0;
   std::uint64_t evaluations = 0;
@@ -55,7 +55,7 @@ void BM_ModelHop(benchmark::State& state) {
   scene.bed_model.model = saltbed::all_bed_models()[state.range(0)];
   scene.run.hops = 100;
   const saltbed::SaltationSetup setup(scene);
-  const saltbed::FlightModel model(scene);
+  const saltbed::FlightModel model(setup.flight());
   saltbed::SaltationObserver observer;
   std::uint64_t hops = 0;
   std::uint64_t trajectory = 0;

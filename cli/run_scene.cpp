@@ -226,7 +226,7 @@ nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std:
     summary["statistics"] = {{"impacts", io::summarize_collisions(out / "collisions.csv")}};
     return summary;
   }
-  const FlightModel model(scene);
+  const FlightModel model(setup->flight());
   summary["effects"] = effects_json(scene.effects);
   summary["shear_velocity"] = model.shear_velocity();
   summary["settling_velocity"] = model.settling_velocity();

@@ -40,6 +40,7 @@ add_library(saltbed_core
   src/require.cpp
   src/random_stream.cpp
   src/saltation.cpp
+  src/scene_flight.cpp
   src/scene_docs.cpp
   src/scene_errors.cpp
   src/scene_file.cpp

@@ -12,14 +12,15 @@
 #include <vector>
 
 #include "saltbed/bed_model.hpp"
+#include "saltbed/error.hpp"
 #include "saltbed/lattice_row.hpp"
 #include "saltbed/lee_hsu.hpp"
 #include "saltbed/loukertchenko.hpp"
 #include "saltbed/nino_garcia.hpp"
-#include "saltbed/error.hpp"
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_flight.hpp"
 #include "saltbed/section.hpp"
 
 namespace saltbed {
@@ -60,7 +61,7 @@ struct Recorder final : SaltationObserver {
 
 Recorder run(const Scene& scene, std::uint64_t trajectories) {
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   Recorder recorder;
   for (std::uint64_t k = 0; k < trajectories; ++k) simulate_trajectory(setup, model, k, recorder);
   return recorder;
@@ -347,7 +348,7 @@ TEST(BedModel, LeeHsuEveryTakeOffIsTwiceTheShearVelocityAt45Degrees) {
   Scene scene = with_model(BedModel::LeeHsu);
   scene.run.hops = 30;
   const Recorder rec = run(scene, 5);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   const Eigen::Vector2d takeoff = lee_hsu_takeoff(scene.bed_model, model.shear_velocity());
   ASSERT_EQ(rec.impacts.size(), 5u * 31u);
   for (const ImpactRecord& i : rec.impacts) {
@@ -377,7 +378,7 @@ TEST_P(EveryModel, ASeedGivesTheSameTrajectoriesInAnyOrder) {
   const Recorder forward = run(scene, 6);
   // Trajectory 4 alone, from a fresh setup: the same bits as in the run.
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   Recorder alone;
   simulate_trajectory(setup, model, 4, alone);
   std::vector<HopRecord> expected;

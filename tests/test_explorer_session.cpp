@@ -7,12 +7,13 @@
 #include <cmath>
 #include <vector>
 
-#include "saltbed/bed_model.hpp"
-#include "saltbed/lee_hsu.hpp"
-#include "saltbed/error.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/trajectory_stepper.hpp"
 #include "explorer/session.hpp"
+#include "saltbed/bed_model.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/lee_hsu.hpp"
+#include "saltbed/scene_file.hpp"
+#include "saltbed/scene_flight.hpp"
+#include "saltbed/trajectory_stepper.hpp"
 
 namespace saltbed::explorer {
 namespace {
@@ -29,7 +30,7 @@ struct EngineRun final : SaltationObserver {
 EngineRun engine_run(Scene scene, std::uint64_t hops) {
   scene.run.hops = hops;
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   EngineRun run;
   simulate_trajectory(setup, model, 0, run);
   return run;
@@ -224,8 +225,8 @@ TEST(ExplorerSession, AModelSwitchRestartsWithThatModelsCollisions) {
         EXPECT_TRUE(found) << k;
       }
       if (model == BedModel::LeeHsu) {
-        const Eigen::Vector2d takeoff =
-            lee_hsu_takeoff(scene.bed_model, FlightModel(scene).shear_velocity());
+        const Eigen::Vector2d takeoff = lee_hsu_takeoff(
+            scene.bed_model, FlightModel(flight_parameters(scene)).shear_velocity());
         EXPECT_EQ(shown.impact.velocity_after, takeoff) << k;
       }
     }
@@ -260,7 +261,7 @@ TEST(ExplorerSession, ATakeOffEditOfLeeHsuActsFromTheCurrentHop) {
   ASSERT_TRUE(session.next_collision()) << session.message();
   const CollisionRecord& c =
       session.history().impacts[*session.selected_impact()].record.collision;
-  const double u_star = FlightModel(scene).shear_velocity();
+  const double u_star = FlightModel(flight_parameters(scene)).shear_velocity();
   EXPECT_NEAR(c.impact.velocity_after.norm(), 3.0 * u_star, 1e-12 * u_star);
   // The take-off before the edit kept its 2 u*.
   const CollisionRecord& before = session.history().impacts[1].record.collision;

@@ -10,6 +10,7 @@
 
 #include "saltbed/flight_integrator.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_flight.hpp"
 
 namespace saltbed {
 namespace {
@@ -26,7 +27,7 @@ FlightState start_state() {
 // Integrates from start_state() to t_end with `numerics`; returns the state.
 FlightState fly(const Scene& scene, const NumericsParameters& numerics, double t_end,
                 std::uint64_t* evaluations = nullptr) {
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   auto integrator = make_integrator(numerics, model, scene.particle.diameter,
                                     model.shear_velocity());
   FlightState s = start_state();
@@ -113,7 +114,7 @@ TEST(FlightIntegrator, ExponentialEulerIsStableForAFineGrainAndExplicitEulerIsNo
   // step relaxes to the fluid velocity as it should.
   Scene scene = sand_scene();
   scene.particle.diameter = 50e-6;
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   ASSERT_LT(model.response_time(start_state()), 1e-3);
   NumericsParameters numerics = scene.numerics;
   numerics.step = 5e-3;

@@ -10,6 +10,7 @@
 #include "saltbed/drag_law.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/flight_model.hpp"
+#include "saltbed/scene_flight.hpp"
 #include "saltbed/shields.hpp"
 
 namespace saltbed {
@@ -56,7 +57,7 @@ FlightState state(double y, double u, double v, double omega) {
 TEST(FlightModel, GravityOnly) {
   Scene scene = sand_scene();
   scene.effects = none();
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   const FlightRate r = model.rate(0.0, state(1e-3, 0.2, 0.1, 50.0));
   // Inertia rho_s V with added mass off.
   EXPECT_NEAR(r.acceleration.y(), -(2650.0 - 1000.0) / 2650.0 * 9.81, kTight);
@@ -69,12 +70,13 @@ TEST(FlightModel, GravityOnly) {
   // With added mass on: rho_s + C_M rho.
   scene.effects.added_mass = true;
   scene.flow.zero_plane = 1e3;
-  EXPECT_NEAR(FlightModel(scene).rate(0.0, state(1e-3, 0, 0, 0)).acceleration.y(),
-              -1650.0 / 3150.0 * 9.81, kTight);
+  EXPECT_NEAR(
+      FlightModel(flight_parameters(scene)).rate(0.0, state(1e-3, 0, 0, 0)).acceleration.y(),
+      -1650.0 / 3150.0 * 9.81, kTight);
   // A slope tilts gravity downstream.
   scene.effects = none();
   scene.flow.bed_slope = 0.1;
-  const FlightRate sloped = FlightModel(scene).rate(0.0, state(1e-3, 0, 0, 0));
+  const FlightRate sloped = FlightModel(flight_parameters(scene)).rate(0.0, state(1e-3, 0, 0, 0));
   EXPECT_NEAR(sloped.acceleration.x(), 1650.0 / 2650.0 * 9.81 * std::sin(0.1), kTight);
   EXPECT_NEAR(sloped.acceleration.y(), -1650.0 / 2650.0 * 9.81 * std::cos(0.1), kTight);
 }
@@ -99,7 +101,7 @@ TEST(FlightModel, SettlingVelocity) {
   for (DragLaw law : {DragLaw::Yen, DragLaw::SchillerNaumann, DragLaw::CliftGauvin}) {
     Scene scene = still_scene();
     scene.forces.drag_law = law;
-    const FlightModel model(scene);
+    const FlightModel model(flight_parameters(scene));
     const double w = model.settling_velocity();
     EXPECT_NEAR(w, bisect_settling(scene), 1e-12);
     // Rate vanishes at the terminal velocity in still water (default effects).
@@ -121,7 +123,7 @@ TEST(FlightModel, SettlingVelocity) {
 TEST(FlightModel, EachEffectIsItsTerm) {
   Scene scene = sand_scene();
   scene.effects = all();
-  const FlightModel full(scene);
+  const FlightModel full(flight_parameters(scene));
   const FlightState s = state(0.9e-3, 0.15, 0.08, -120.0);
   const FlightRate r_all = full.rate(0.0, s);
   const double m = full.effective_mass();
@@ -137,7 +139,7 @@ TEST(FlightModel, EachEffectIsItsTerm) {
   for (const Case& c : cases) {
     Scene off = scene;
     off.effects.*(c.flag) = false;
-    const FlightRate r = FlightModel(off).rate(0.0, s);
+    const FlightRate r = FlightModel(flight_parameters(off)).rate(0.0, s);
     const Eigen::Vector2d difference = r_all.acceleration - r.acceleration;
     EXPECT_NEAR(difference.x(), c.term.x(), 1e-12 * (1 + std::abs(c.term.x())));
     EXPECT_NEAR(difference.y(), c.term.y(), 1e-12 * (1 + std::abs(c.term.y())));
@@ -147,7 +149,7 @@ TEST(FlightModel, EachEffectIsItsTerm) {
   {
     Scene off = scene;
     off.effects.added_mass = false;
-    const FlightModel model(off);
+    const FlightModel model(flight_parameters(off));
     const Eigen::Vector2d forces_off = model.rate(0.0, s).acceleration * model.effective_mass();
     const Eigen::Vector2d forces_on = r_all.acceleration * m;
     const Eigen::Vector2d term = forces_on - forces_off;
@@ -161,7 +163,7 @@ TEST(FlightModel, EachEffectIsItsTerm) {
   {
     Scene off = scene;
     off.effects.rotation = false;
-    const FlightRate r = FlightModel(off).rate(0.0, s);
+    const FlightRate r = FlightModel(flight_parameters(off)).rate(0.0, s);
     EXPECT_EQ(r.acceleration, r_all.acceleration);
     EXPECT_EQ(r.spin_rate, 0.0);
     EXPECT_NEAR(r_all.spin_rate, full.rotation_torque(s) / full.moment_of_inertia(),
@@ -172,7 +174,7 @@ TEST(FlightModel, EachEffectIsItsTerm) {
 TEST(FlightModel, IndependentForces) {
   // Drag and lift recomputed from their equations.
   Scene scene = sand_scene();
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   const FlightState s = state(1.2e-3, 0.1, -0.05, 0.0);
   const double d = 0.5e-3, nu = 1e-6, rho = 1000;
   const double uf = model.flow().velocity(1.2e-3);
@@ -202,7 +204,7 @@ TEST(FlightModel, MagnusDirection) {
   Scene scene = still_scene();
   scene.effects = none();
   scene.effects.magnus = true;
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   const double a = 0.25e-3;
   const FlightState ccw = state(1e-3, 0.2, 0.0, 100.0);
   const Eigen::Vector2d f = model.magnus_force(ccw);
@@ -219,7 +221,7 @@ TEST(FlightModel, RotationTorque) {
   Scene scene = still_scene();
   scene.effects = none();
   scene.effects.rotation = true;
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   const double a = 0.25e-3, nu = 1e-6, mu = 1e-3;
   // Stokes: Re_w = omega a^2/nu = 6.25e-2 * omega... at omega = 10 rad/s, 0.625.
   const double slow = model.rotation_torque(state(1e-3, 0, 0, 10.0));
@@ -240,7 +242,7 @@ TEST(FlightModel, RotationTorque) {
   // In a shear flow a grain spinning with half the fluid vorticity feels no torque.
   Scene shear_scene = sand_scene();
   shear_scene.effects = scene.effects;
-  const FlightModel sheared(shear_scene);
+  const FlightModel sheared(flight_parameters(shear_scene));
   const double half_vorticity = -0.5 * sheared.flow().shear(1e-3);
   EXPECT_NEAR(sheared.rate(0.0, state(1e-3, 0, 0, half_vorticity)).spin_rate, 0.0, 1e-9);
 }
@@ -250,7 +252,7 @@ TEST(FlightModel, BassetCoupling) {
   scene.effects = none();
   scene.effects.drag = true;
   scene.effects.basset = true;
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   auto history = model.make_basset_history();
   ASSERT_NE(history, nullptr);
   EXPECT_EQ(history->options().window, model.stokes_response_time());
@@ -270,22 +272,65 @@ TEST(FlightModel, BassetCoupling) {
 TEST(FlightModel, BadInput) {
   Scene scene = sand_scene();
   scene.particle.density = 999.0;
-  EXPECT_THROW(FlightModel{scene}, InputError);
+  EXPECT_THROW(FlightModel{flight_parameters(scene)}, InputError);
   scene = sand_scene();
   scene.flow.bed_slope = 1.0;
-  EXPECT_THROW(FlightModel{scene}, InputError);
+  EXPECT_THROW(FlightModel{flight_parameters(scene)}, InputError);
   scene = sand_scene();
   scene.forces.lift_coefficient = -0.1;
-  EXPECT_THROW(FlightModel{scene}, InputError);
+  EXPECT_THROW(FlightModel{flight_parameters(scene)}, InputError);
   scene = sand_scene();
   scene.flow.shear_velocity = 0.0;
-  EXPECT_THROW(FlightModel{scene}, InputError);
+  EXPECT_THROW(FlightModel{flight_parameters(scene)}, InputError);
   scene.flow.transport_stage = 2.0;
   // A transport stage resolves u* = u*c sqrt(1 + T).
-  EXPECT_NEAR(FlightModel(scene).shear_velocity(),
+  EXPECT_NEAR(FlightModel(flight_parameters(scene)).shear_velocity(),
               std::sqrt(3.0) * critical_shear_velocity(scene.fluid, scene.particle,
                                                        scene.flow.shields_curve, 9.81),
               kTight);
+}
+
+// The structs alone, written by hand without a Scene, make the same model as
+// the scene they describe: the same rate at a point, bit for bit, with every
+// effect on (so every coefficient is read), and the same u* and settling.
+TEST(FlightModel, FromHandMadeParameters) {
+  Scene scene = sand_scene();
+  scene.effects = all();
+  FlightParameters hand;
+  hand.grain = {.diameter = 0.5e-3, .density = 2650.0};
+  hand.fluid = {.density = 1000.0, .kinematic_viscosity = 1.0e-6};
+  hand.forces = {.drag_law = DragLaw::Yen,
+                 .lift_coefficient = 0.2,
+                 .added_mass_coefficient = 0.5,
+                 .gravity = 9.81};
+  hand.effects = all();
+  hand.bed_slope = 0.0;
+  hand.flow = {.shear_velocity = 0.03,
+               .roughness_height = 0.5e-3,  // the scene's k_s = 0: the bed's mean diameter
+               .zero_plane = 0.25e-3,
+               .von_karman = 0.4,
+               .kinematic_viscosity = 1.0e-6,
+               .wall_law = WallLaw::Automatic};
+  const FlightModel from_scene(flight_parameters(scene));
+  const FlightModel from_hand(hand);
+  const FlightState s = state(1.3e-3, 0.21, -0.07, 40.0);
+  const FlightRate a = from_scene.rate(0.0, s);
+  const FlightRate b = from_hand.rate(0.0, s);
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.acceleration.x(), b.acceleration.x());
+  EXPECT_EQ(a.acceleration.y(), b.acceleration.y());
+  EXPECT_EQ(a.spin_rate, b.spin_rate);
+  EXPECT_NE(a.spin_rate, 0.0);  // rotation is on: the torque was evaluated
+  EXPECT_EQ(from_scene.shear_velocity(), from_hand.shear_velocity());
+  EXPECT_EQ(from_scene.settling_velocity(), from_hand.settling_velocity());
+  EXPECT_EQ(from_scene.flow().regime(), from_hand.flow().regime());
+}
+
+// One fluid: a flow profile with another viscosity than the drag's is refused.
+TEST(FlightModel, FlowViscosityMustBeTheFluids) {
+  FlightParameters p = flight_parameters(sand_scene());
+  p.flow.kinematic_viscosity = 2.0 * p.fluid.kinematic_viscosity;
+  EXPECT_THROW(FlightModel{p}, InputError);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "saltbed/error.hpp"
 #include "saltbed/flow_profile.hpp"
+#include "saltbed/scene_flight.hpp"
 
 namespace saltbed {
 namespace {
@@ -115,18 +116,18 @@ TEST(FlowProfile, FromScene) {
   Scene scene;
   scene.bed.mean_diameter = 0.5e-3;
   scene.flow.shear_velocity = 0.03;
-  const FlowProfile flow(scene);
+  const FlowProfile flow(flow_profile_parameters(scene));
   EXPECT_EQ(flow.roughness_height(), 0.5e-3);  // k_s = d_mean when not given
   EXPECT_EQ(flow.shear_velocity(), 0.03);
   EXPECT_EQ(flow.kinematic_viscosity(), 1e-6);
   EXPECT_EQ(flow.regime(), WallLaw::Transitional);  // k_s+ = 15
   scene.flow.roughness_height = 2e-3;
-  EXPECT_EQ(FlowProfile(scene).roughness_height(), 2e-3);
+  EXPECT_EQ(FlowProfile(flow_profile_parameters(scene)).roughness_height(), 2e-3);
   scene.flow.von_karman = 1.5;
-  EXPECT_THROW(FlowProfile{scene}, InputError);
+  EXPECT_THROW(FlowProfile{flow_profile_parameters(scene)}, InputError);
   scene.flow.von_karman = 0.4;
   scene.flow.shear_velocity = 0.0;
-  EXPECT_THROW(FlowProfile{scene}, InputError);
+  EXPECT_THROW(FlowProfile{flow_profile_parameters(scene)}, InputError);
 }
 
 }  // namespace

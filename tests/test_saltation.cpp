@@ -6,9 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "saltbed/saltation.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/saltation.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_flight.hpp"
 #include "saltbed/trajectory_stepper.hpp"
 
 namespace saltbed {
@@ -29,7 +30,7 @@ class Recorder final : public SaltationObserver {
 
 Recorder run(const Scene& scene, std::uint64_t trajectory, TrajectoryResult* result = nullptr) {
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   Recorder recorder;
   const TrajectoryResult r = simulate_trajectory(setup, model, trajectory, recorder);
   if (result) *result = r;
@@ -291,7 +292,7 @@ TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
   Scene scene = default_scene();
   scene.effects.basset = true;
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   TrajectoryStepper original(setup, model, 0);
   SaltationObserver quiet;
   for (int k = 0; k < 137; ++k) original.advance(quiet);
@@ -312,7 +313,7 @@ TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
 TEST(TrajectoryStepper, RebindIsOnlyAllowedAtATakeOff) {
   const Scene scene = default_scene();
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   TrajectoryStepper stepper(setup, model, 0);
   SaltationObserver quiet;
   stepper.advance(quiet);

@@ -22,6 +22,11 @@ Scene sand_scene() {
   return scene;
 }
 
+// The scene's u*, its flow resolved for its grain, fluid and gravity.
+double shear_velocity_of(const Scene& scene) {
+  return resolve_shear_velocity(scene.flow, scene.fluid, scene.particle, scene.forces.gravity);
+}
+
 TEST(Shields, GrainSizeAndReynoldsNumber) {
   const Scene scene = sand_scene();
   const double d_star = dimensionless_grain_size(scene.fluid, scene.particle, 9.81);
@@ -74,23 +79,23 @@ TEST(Shields, ResolveShearVelocity) {
   Scene scene = sand_scene();
   scene.flow.shear_velocity = 0.03;
   scene.flow.transport_stage = 5.0;
-  EXPECT_EQ(resolve_shear_velocity(scene), 0.03);  // given u* wins
+  EXPECT_EQ(shear_velocity_of(scene), 0.03);  // given u* wins
   scene.flow.shear_velocity = 0.0;
   const double u_c = critical_shear_velocity(scene.fluid, scene.particle, ShieldsCurve::VanRijn, 9.81);
-  EXPECT_NEAR(resolve_shear_velocity(scene), u_c * std::sqrt(6.0), kTight);
+  EXPECT_NEAR(shear_velocity_of(scene), u_c * std::sqrt(6.0), kTight);
   scene.flow.transport_stage = 0.0;
-  EXPECT_NEAR(resolve_shear_velocity(scene), u_c, kTight);
+  EXPECT_NEAR(shear_velocity_of(scene), u_c, kTight);
 }
 
 TEST(Shields, BadInput) {
   Scene scene = sand_scene();
   scene.flow.shear_velocity = 0.0;
   scene.flow.transport_stage.reset();
-  EXPECT_THROW(resolve_shear_velocity(scene), InputError);
+  EXPECT_THROW(shear_velocity_of(scene), InputError);
   scene.flow.transport_stage = -1.0;
-  EXPECT_THROW(resolve_shear_velocity(scene), InputError);
+  EXPECT_THROW(shear_velocity_of(scene), InputError);
   scene.flow.shear_velocity = -0.1;
-  EXPECT_THROW(resolve_shear_velocity(scene), InputError);
+  EXPECT_THROW(shear_velocity_of(scene), InputError);
   scene = sand_scene();
   scene.particle.density = 900.0;
   EXPECT_THROW(dimensionless_grain_size(scene.fluid, scene.particle, 9.81), InputError);

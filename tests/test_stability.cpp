@@ -24,6 +24,7 @@
 #include "saltbed/running_stats.hpp"
 #include "saltbed/saltation.hpp"
 #include "saltbed/scene_file.hpp"
+#include "saltbed/scene_flight.hpp"
 
 namespace saltbed {
 namespace {
@@ -90,7 +91,7 @@ struct Outcomes {
 
 Outcomes run_scene(const Scene& scene) {
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   Outcomes out{{}, Checker(scene.particle.diameter)};
   for (std::uint64_t k = 0; k < scene.run.trajectories; ++k) {
     out.results.push_back(simulate_trajectory(setup, model, k, out.checker));
@@ -288,7 +289,7 @@ TEST_F(Stability, AMillionHopsWithoutDriftOrNaN) {
   parallel_for(parts, 0, [&](std::uint64_t k) {
     feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
     if (total.load() >= kHops) return;
-    const FlightModel model(scene);
+    const FlightModel model(flight_parameters(scene));
     const TrajectoryResult r = simulate_trajectory(setup, model, k, results[k].checker);
     results[k].hops = r.hops;
     total += r.hops;
@@ -382,7 +383,7 @@ TEST_P(ModelLongRun, AHundredThousandHopsWithoutDriftOrNaN) {
   scene.bed_model.model = GetParam().model;
   constexpr std::uint64_t kHops = 100000;
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(flight_parameters(scene));
   Checker checker(scene.particle.diameter, false);
   std::uint64_t total = 0;
   for (std::uint64_t k = 0; k < scene.run.trajectories && total < kHops; ++k) {

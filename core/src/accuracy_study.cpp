@@ -159,7 +159,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
   Scene reference_scene = with_numerics(scene, reference_setting);
   reference_scene.run.hops = options.hops;
   const SaltationSetup reference_setup(reference_scene);
-  const FlightModel reference_model(reference_scene);
+  const FlightModel reference_model(reference_setup.flight());
 
   // The take-offs: a copy of the reference stepper at the start of every
   // hop that the reference ends in an impact.
@@ -200,7 +200,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
     const NumericsSetting& setting = options.settings[i];
     const Scene s = with_numerics(reference_scene, setting);
     const SaltationSetup setup(s, reference_setup);
-    const FlightModel model(s);
+    const FlightModel model(setup.flight());
     double seconds = 0.0;
     const std::vector<FlownHop> ends =
         fly_all(kept, kept.size(), setup, model, options.repeats, seconds);
@@ -215,7 +215,7 @@ AccuracyStudy run_accuracy_study(const Scene& scene, const AccuracyOptions& opti
                                 kConfirmStep};
   const Scene s = with_numerics(reference_scene, confirm);
   const SaltationSetup setup(s, reference_setup);
-  const FlightModel model(s);
+  const FlightModel model(setup.flight());
   const std::size_t count = std::min<std::size_t>(kept.size(), options.confirm_hops);
   double seconds = 0.0;
   const std::vector<FlownHop> ends = fly_all(kept, count, setup, model, 1, seconds);

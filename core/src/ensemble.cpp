@@ -33,7 +33,7 @@ EnsembleResult run_ensemble(const SaltationSetup& setup, const EnsembleOptions& 
   parallel_for(options.count, options.threads, [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;
     const std::uint64_t trajectory = options.first + k;
-    const FlightModel model(setup.scene());
+    const FlightModel model(setup.flight());
     std::unique_ptr<SaltationObserver> observer = observers(trajectory);
     result.trajectories[k] = simulate_trajectory(setup, model, trajectory, *observer);
     observer->on_trajectory_end(trajectory, result.trajectories[k]);

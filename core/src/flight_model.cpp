@@ -42,25 +42,25 @@ constexpr double kRotationLinearCoefficient = 32.1;  // 128.4 / 4
 constexpr std::uintmax_t kSettlingIterations = 200;
 constexpr int kSettlingBits = 48;
 
-const Scene& validated(const Scene& scene) {
-  require_positive(scene.fluid.density, "fluid density (kg/m^3)");
-  require_positive(scene.fluid.kinematic_viscosity, "kinematic viscosity (m^2/s)");
-  require_positive(scene.particle.diameter, "particle diameter (m)");
-  require_positive(scene.particle.density, "particle density (kg/m^3)");
-  if (!(scene.particle.density > scene.fluid.density)) {
-    throw InputError("flight model: particle density " + shortest_text(scene.particle.density) +
-                     " kg/m^3 must exceed the fluid density " + shortest_text(scene.fluid.density) +
+const FlightParameters& validated(const FlightParameters& p) {
+  require_positive(p.fluid.density, "fluid density (kg/m^3)");
+  require_positive(p.fluid.kinematic_viscosity, "kinematic viscosity (m^2/s)");
+  require_positive(p.grain.diameter, "particle diameter (m)");
+  require_positive(p.grain.density, "particle density (kg/m^3)");
+  if (!(p.grain.density > p.fluid.density)) {
+    throw InputError("flight model: particle density " + shortest_text(p.grain.density) +
+                     " kg/m^3 must exceed the fluid density " + shortest_text(p.fluid.density) +
                      " kg/m^3");
   }
-  require_positive(scene.forces.gravity, "gravity (m/s^2)");
-  const double slope = scene.flow.bed_slope;
+  require_positive(p.forces.gravity, "gravity (m/s^2)");
+  const double slope = p.bed_slope;
   if (!(slope >= 0.0 && slope < kMaxSlope)) {
     throw InputError("flight model: bed slope must be in [0, pi/4) rad, got " +
                      shortest_text(slope));
   }
-  require_non_negative(scene.forces.lift_coefficient, "lift coefficient C_L");
-  require_non_negative(scene.forces.added_mass_coefficient, "added-mass coefficient C_M");
-  switch (scene.forces.drag_law) {
+  require_non_negative(p.forces.lift_coefficient, "lift coefficient C_L");
+  require_non_negative(p.forces.added_mass_coefficient, "added-mass coefficient C_M");
+  switch (p.forces.drag_law) {
     case DragLaw::Yen:
     case DragLaw::SchillerNaumann:
     case DragLaw::CliftGauvin:
@@ -68,37 +68,44 @@ const Scene& validated(const Scene& scene) {
     default:
       throw InputError("flight model: unknown drag law");
   }
-  return scene;
+  // The drag and the profile must see one fluid: Re and z+ share nu.
+  if (p.flow.kinematic_viscosity != p.fluid.kinematic_viscosity) {
+    throw InputError("flight model: the flow's kinematic viscosity " +
+                     shortest_text(p.flow.kinematic_viscosity) + " m^2/s must be the fluid's " +
+                     shortest_text(p.fluid.kinematic_viscosity) + " m^2/s");
+  }
+  return p;
 }
 
 }  // namespace
 
-FlightModel::FlightModel(const Scene& scene)
-    : effects_(validated(scene).effects),
-      flow_(scene),
-      drag_law_(scene.forces.drag_law),
-      diameter_(scene.particle.diameter),
-      radius_(0.5 * scene.particle.diameter),
-      rho_(scene.fluid.density),
-      nu_(scene.fluid.kinematic_viscosity) {
+FlightModel::FlightModel(const FlightParameters& parameters)
+    : effects_(validated(parameters).effects),
+      flow_(parameters.flow),
+      drag_law_(parameters.forces.drag_law),
+      diameter_(parameters.grain.diameter),
+      radius_(0.5 * parameters.grain.diameter),
+      rho_(parameters.fluid.density),
+      nu_(parameters.fluid.kinematic_viscosity) {
   const double pi = std::numbers::pi;
   const double d = diameter_;
   const double a = radius_;
   const double mu = rho_ * nu_;
   const double volume = pi * d * d * d / 6.0;
-  const double rho_s = scene.particle.density;
+  const double rho_s = parameters.grain.density;
   mass_ = rho_s * volume;
-  added_mass_coefficient_ = scene.forces.added_mass_coefficient;
+  added_mass_coefficient_ = parameters.forces.added_mass_coefficient;
   const double c_m = effects_.added_mass ? added_mass_coefficient_ : 0.0;
   effective_mass_ = (rho_s + c_m * rho_) * volume;
   inertia_ = 0.4 * mass_ * a * a;
-  const double theta = scene.flow.bed_slope;
-  const double g = scene.forces.gravity;
+  const double theta = parameters.bed_slope;
+  const double g = parameters.forces.gravity;
   gravity_acceleration_ = ((rho_s - rho_) * volume * g / effective_mass_) *
                           Eigen::Vector2d(std::sin(theta), -std::cos(theta));
   inv_nu_d_ = d / nu_;
   drag_rate_ = 3.0 * pi * mu * d / effective_mass_;
-  lift_rate_ = 0.5 * rho_ * scene.forces.lift_coefficient * (pi * d * d / 4.0) / effective_mass_;
+  lift_rate_ =
+      0.5 * rho_ * parameters.forces.lift_coefficient * (pi * d * d / 4.0) / effective_mass_;
   added_rate_ = added_mass_coefficient_ * rho_ * volume / effective_mass_;
   magnus_rate_ = pi * a * a * a * rho_ / effective_mass_;
   basset_rate_ = 1.0 / effective_mass_;

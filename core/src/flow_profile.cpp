@@ -11,7 +11,6 @@
 #include "saltbed/error.hpp"
 #include "saltbed/number_text.hpp"
 #include "saltbed/require.hpp"
-#include "saltbed/shields.hpp"
 
 namespace saltbed {
 
@@ -55,12 +54,9 @@ double FlowProfile::roughness_function(double ks_plus, double von_karman) {
   return full * std::sin(phase);
 }
 
-FlowProfile::FlowProfile(const Scene& scene)
-    : FlowProfile(
-          resolve_shear_velocity(scene),
-          scene.flow.roughness_height > 0.0 ? scene.flow.roughness_height : scene.bed.mean_diameter,
-          scene.flow.zero_plane, scene.flow.von_karman, scene.fluid.kinematic_viscosity,
-          scene.flow.wall_law) {}
+FlowProfile::FlowProfile(const FlowProfileParameters& parameters)
+    : FlowProfile(parameters.shear_velocity, parameters.roughness_height, parameters.zero_plane,
+                  parameters.von_karman, parameters.kinematic_viscosity, parameters.wall_law) {}
 
 FlowProfile::FlowProfile(double shear_velocity, double roughness_height, double zero_plane,
                          double von_karman, double kinematic_viscosity, WallLaw law)

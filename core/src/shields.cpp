@@ -87,23 +87,23 @@ double critical_shear_velocity(const FluidParameters& fluid, const ParticleParam
   return std::sqrt(theta_c * r * gravity * particle.diameter);
 }
 
-double resolve_shear_velocity(const Scene& scene) {
-  const double given = scene.flow.shear_velocity;
+double resolve_shear_velocity(const FlowParameters& flow, const FluidParameters& fluid,
+                              const ParticleParameters& particle, double gravity) {
+  const double given = flow.shear_velocity;
   if (!std::isfinite(given) || given < 0.0) {
     throw InputError(
         "flow shear velocity u* must be a finite number >= 0 (m/s; 0 = not given), got " +
         shortest_text(given));
   }
   if (given > 0.0) return given;
-  if (!scene.flow.transport_stage) {
+  if (!flow.transport_stage) {
     throw InputError(
         "the flow needs a shear velocity u* > 0 (m/s) or a transport stage T >= 0; neither is "
         "given");
   }
-  const double stage = *scene.flow.transport_stage;
+  const double stage = *flow.transport_stage;
   require_non_negative(stage, "transport stage T");
-  const double u_c = critical_shear_velocity(scene.fluid, scene.particle, scene.flow.shields_curve,
-                                             scene.forces.gravity);
+  const double u_c = critical_shear_velocity(fluid, particle, flow.shields_curve, gravity);
   // T = (u*^2 - u*c^2) / u*c^2  <=>  u* = u*c sqrt(1 + T).
   return u_c * std::sqrt(1.0 + stage);
 }

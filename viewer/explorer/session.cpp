@@ -31,11 +31,14 @@ Scene explorer_scene(const Scene& scene, const SessionLimits& limits) {
 }  // namespace
 
 Segment::Segment(const Scene& s, std::uint64_t position, std::uint64_t hop)
-    : scene(s), setup(s), model(s), first_position(position), first_hop(hop) {}
+    : scene(s), setup(s), model(setup.flight()), first_position(position), first_hop(hop) {}
 
-Segment::Segment(const Scene& s, const Segment& previous, std::uint64_t position,
-                 std::uint64_t hop)
-    : scene(s), setup(s, previous.setup), model(s), first_position(position), first_hop(hop) {}
+Segment::Segment(const Scene& s, const Segment& previous, std::uint64_t position, std::uint64_t hop)
+    : scene(s),
+      setup(s, previous.setup),
+      model(setup.flight()),
+      first_position(position),
+      first_hop(hop) {}
 
 // Appends what the frontier does to the history.
 class Session::Recorder final : public SaltationObserver {

@@ -14,8 +14,8 @@
 // from FlowProfile.
 //
 //   Drag (effects.drag): F = (1/2) rho C_D (pi D^2/4) |u_r| u_r
-//     = 3 pi mu D (C_D Re / 24) u_r,  Re = |u_r| D / nu, C_D from the scene's
-//     DragLaw (drag_law.hpp). Written with C_D Re, it is finite at u_r = 0.
+//     = 3 pi mu D (C_D Re / 24) u_r,  Re = |u_r| D / nu, C_D from
+//     forces.drag_law (drag_law.hpp). Written with C_D Re, it is finite at u_r = 0.
 //   Lift (effects.lift; Wiberg & Smith 1985): F = (1/2) rho C_L (pi D^2/4)
 //     (|u_r|^2_top - |u_r|^2_bottom) e_y, the relative velocity at
 //     y +- D/2 taken with the grain's own velocity at both points:
@@ -89,12 +89,31 @@ struct FlightRate {
 // 6.45 / sqrt(Re_w) + 32.1 / Re_w, sqrt(Re_w) = (16 pi - 32.1) / 6.45.
 inline constexpr double kRotationSwitch = 7.931849117515536;
 
+// Everything the flight model reads, in SI units. A scene's are
+// flight_parameters(scene) (scene_flight.hpp; SaltationSetup::flight());
+// a study may write them by hand, without a Scene.
+struct FlightParameters {
+  ParticleParameters grain;  // the flying grain: D (m) > 0, rho_s (kg/m^3) > rho
+  FluidParameters fluid;     // rho (kg/m^3) > 0, nu (m^2/s) > 0
+  // Drag law, C_L >= 0, C_M >= 0 (also the inertia C_M' when added mass is
+  // on), g (m/s^2) > 0.
+  ForceParameters forces;
+  Effects effects;  // which terms of the equation above act
+  // Channel slope theta (rad), in [0, pi/4): tilts gravity in the bed frame,
+  // g (sin theta, -cos theta).
+  double bed_slope = 0.0;
+  // The mean flow u(y), u* resolved; its nu must be fluid.kinematic_viscosity
+  // (one fluid for the profile and the forces).
+  FlowProfileParameters flow;
+};
+
 class FlightModel {
  public:
   // Validates what it needs (InputError naming the field): fluid density and
   // viscosity > 0, diameter > 0, rho_s > rho, g > 0, slope in [0, pi/4),
-  // C_L >= 0, C_M >= 0, the flow (FlowProfile); resolves u*.
-  explicit FlightModel(const Scene& scene);
+  // C_L >= 0, C_M >= 0, the flow's nu equal to the fluid's, the flow
+  // (FlowProfile).
+  explicit FlightModel(const FlightParameters& parameters);
 
   // Thread safety: rate() counts its calls in a plain (non-atomic) counter,
   // so one model must not be used from two threads at once; copy it (it is
@@ -112,7 +131,7 @@ class FlightModel {
   Eigen::Vector2d fluid_velocity(const Eigen::Vector2d& position) const;  // (u_f(y), 0), m/s
   const FlowProfile& flow() const { return flow_; }
   double shear_velocity() const { return flow_.shear_velocity(); }  // m/s
-  // Terminal fall speed in still water with the scene's drag law (m/s):
+  // Terminal fall speed in still water with the model's drag law (m/s):
   // root of (rho_s - rho) V g = 3 pi mu D (C_D Re/24) w (TOMS 748).
   double settling_velocity() const { return settling_velocity_; }
   const Effects& effects() const { return effects_; }

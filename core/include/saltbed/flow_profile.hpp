@@ -53,13 +53,23 @@ struct FlowSample {
   double shear = 0.0;     // du/dy (1/s)
 };
 
+// Everything the profile reads, resolved: no "not given" values remain (the
+// scene's transport stage is already a u*, its k_s = 0 already the bed's
+// mean diameter; flow_profile_parameters() in scene_flight.hpp does that).
+struct FlowProfileParameters {
+  double shear_velocity = 0.0;            // u* (m/s), > 0
+  double roughness_height = 0.0;          // k_s (m), > 0: equivalent sand roughness
+  double zero_plane = 0.0;                // y_0 (m), finite: origin of z = y - y_0
+  double von_karman = 0.4;                // kappa (dimensionless), in (0, 1)
+  double kinematic_viscosity = 1e-6;      // nu (m^2/s), > 0: sets z+ and k_s+
+  WallLaw wall_law = WallLaw::Automatic;  // the branch, or Automatic by k_s+
+};
+
 class FlowProfile {
  public:
-  // From the scene: u* by resolve_shear_velocity(), k_s = roughness_height or
-  // bed.mean_diameter when 0, y_0, kappa, nu and the wall law.
-  explicit FlowProfile(const Scene& scene);
-  // Directly: u* (m/s) > 0, k_s (m) > 0, y_0 (m) finite, kappa in (0, 1),
-  // nu (m^2/s) > 0. Throws InputError naming a bad value.
+  // Throws InputError naming a value outside the ranges above.
+  explicit FlowProfile(const FlowProfileParameters& parameters);
+  // The same, the fields one by one (in the order of FlowProfileParameters).
   FlowProfile(double shear_velocity, double roughness_height, double zero_plane,
               double von_karman, double kinematic_viscosity, WallLaw law);
 

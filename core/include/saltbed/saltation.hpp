@@ -28,6 +28,7 @@
 #include "saltbed/flight_model.hpp"
 #include "saltbed/flight_step.hpp"
 #include "saltbed/scene.hpp"
+#include "saltbed/scene_flight.hpp"
 #include "saltbed/section.hpp"
 
 namespace saltbed {
@@ -122,6 +123,11 @@ class SaltationSetup {
   const SaltationLimits& limits() const { return limits_; }
   const SectionParameters& section() const { return section_; }
   const GrainProperties& grain() const { return grain_; }
+  // The flight model's parameters (scene_flight.hpp), for
+  // FlightModel(setup.flight()). Built on each call, not in the constructor:
+  // a bed or collision study has a setup but may give no flow to resolve.
+  // Throws InputError when the scene gives no usable u*.
+  FlightParameters flight() const { return flight_parameters(scene_); }
   double trigger_height() const { return trigger_height_; }
   double rest_speed() const { return rest_speed_; }
 

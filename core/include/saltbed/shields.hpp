@@ -40,10 +40,12 @@ double critical_shields(const FluidParameters& fluid, const ParticleParameters& 
 double critical_shear_velocity(const FluidParameters& fluid, const ParticleParameters& particle,
                                ShieldsCurve curve, double gravity);
 
-// The scene's u* (m/s): flow.shear_velocity when it is > 0, otherwise from
-// the transport stage T: u* = u*c sqrt(1 + T) with the scene's Shields curve
-// and gravity. Throws InputError if neither is given, if shear_velocity is
-// negative or not finite, or if T is negative or not finite.
-double resolve_shear_velocity(const Scene& scene);
+// The flow's u* (m/s): flow.shear_velocity when it is > 0, otherwise from
+// the transport stage T: u* = u*c sqrt(1 + T) with flow.shields_curve, for
+// this grain in this fluid under gravity g (m/s^2). Throws InputError if
+// neither is given, if shear_velocity is negative or not finite, or if T is
+// negative or not finite.
+double resolve_shear_velocity(const FlowParameters& flow, const FluidParameters& fluid,
+                              const ParticleParameters& particle, double gravity);
 
 }  // namespace saltbed

@@ -99,7 +99,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   scene.seed = context.seed;
   scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(setup.flight());
   FirstObliqueImpact observer;
   std::string source;
   GrainState before;

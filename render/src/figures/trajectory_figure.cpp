@@ -95,7 +95,7 @@ void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   scene.seed = context.seed;
   scene.run.hops = kLastHop;  // the trajectory stops after hop kLastHop
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(setup.flight());
   Collector collector;
   std::string failure;
   try {
