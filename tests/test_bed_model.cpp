@@ -61,7 +61,7 @@ struct Recorder final : SaltationObserver {
 
 Recorder run(const Scene& scene, std::uint64_t trajectories) {
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   Recorder recorder;
   for (std::uint64_t k = 0; k < trajectories; ++k) simulate_trajectory(setup, model, k, recorder);
   return recorder;
@@ -378,7 +378,7 @@ TEST_P(EveryModel, ASeedGivesTheSameTrajectoriesInAnyOrder) {
   const Recorder forward = run(scene, 6);
   // Trajectory 4 alone, from a fresh setup: the same bits as in the run.
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   Recorder alone;
   simulate_trajectory(setup, model, 4, alone);
   std::vector<HopRecord> expected;

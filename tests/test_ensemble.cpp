@@ -75,7 +75,7 @@ TEST(Ensemble, MatchesSimulateTrajectory) {
   const SaltationSetup setup(scene);
   std::vector<HopLog> logs;
   const EnsembleResult result = run_logged(setup, 0, 4, 2, logs);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   for (std::uint64_t k = 0; k < 4; ++k) {
     HopLog alone;
     const TrajectoryResult r = simulate_trajectory(setup, model, k, alone);

@@ -30,7 +30,7 @@ struct EngineRun final : SaltationObserver {
 EngineRun engine_run(Scene scene, std::uint64_t hops) {
   scene.run.hops = hops;
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   EngineRun run;
   simulate_trajectory(setup, model, 0, run);
   return run;

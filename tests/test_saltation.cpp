@@ -30,7 +30,7 @@ class Recorder final : public SaltationObserver {
 
 Recorder run(const Scene& scene, std::uint64_t trajectory, TrajectoryResult* result = nullptr) {
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   Recorder recorder;
   const TrajectoryResult r = simulate_trajectory(setup, model, trajectory, recorder);
   if (result) *result = r;
@@ -292,7 +292,7 @@ TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
   Scene scene = default_scene();
   scene.effects.basset = true;
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   TrajectoryStepper original(setup, model, 0);
   SaltationObserver quiet;
   for (int k = 0; k < 137; ++k) original.advance(quiet);
@@ -313,11 +313,27 @@ TEST(TrajectoryStepper, ACopyContinuesWithTheSameBits) {
 TEST(TrajectoryStepper, RebindIsOnlyAllowedAtATakeOff) {
   const Scene scene = default_scene();
   const SaltationSetup setup(scene);
-  const FlightModel model(flight_parameters(scene));
+  const FlightModel model(setup.flight());
   TrajectoryStepper stepper(setup, model, 0);
   SaltationObserver quiet;
   stepper.advance(quiet);
   EXPECT_THROW(stepper.rebind(setup, model), InputError);
+}
+
+// The setup resolves the flight side only when asked: a collision study
+// that gives no flow has a setup, and only its flight() needs a u*.
+TEST(SaltationSetup, FlightIsResolvedWhenAsked) {
+  Scene scene = default_scene();
+  const SaltationSetup setup(scene);
+  const FlightParameters flight = setup.flight();
+  EXPECT_EQ(flight.flow.shear_velocity, flight_parameters(scene).flow.shear_velocity);
+  EXPECT_GT(flight.flow.shear_velocity, 0.0);
+  EXPECT_EQ(flight.flow.roughness_height, scene.bed.mean_diameter);  // k_s not given
+  scene.run.stage = RunStage::Collision;
+  scene.flow.transport_stage.reset();
+  scene.flow.shear_velocity = 0.0;
+  const SaltationSetup no_flow(scene);
+  EXPECT_THROW(no_flow.flight(), InputError);
 }
 
 }  // namespace
