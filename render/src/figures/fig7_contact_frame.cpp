@@ -347,7 +347,7 @@ void draw_fig7_contact_frame(Canvas& canvas, const FigureContext& context) {
   scene.seed = context.seed;
   scene.run.hops = 40;  // enough for an oblique impact, well under the time budget
   const SaltationSetup setup(scene);
-  const FlightModel model(scene);
+  const FlightModel model(setup.flight());
   const ShownImpact shown = shown_impact(scene, setup, model, context.seed);
   draw_contact_drawing(canvas, shown, scene.particle.diameter, setup.grain().radius);
   draw_impact_numbers(canvas, scene, shown);
