@@ -352,7 +352,8 @@ TEST(BedModel, LeeHsuEveryTakeOffIsTwiceTheShearVelocityAt45Degrees) {
   const Eigen::Vector2d takeoff = lee_hsu_takeoff(scene.bed_model, model.shear_velocity());
   ASSERT_EQ(rec.impacts.size(), 5u * 31u);
   for (const ImpactRecord& i : rec.impacts) {
-    EXPECT_FALSE(i.collision.has_geometry);
+    EXPECT_FALSE(i.collision.has_geometry());
+    EXPECT_EQ(i.collision.impact.mode, ImpactMode::FixedTakeoff);
     EXPECT_EQ(i.collision.impact.velocity_after, takeoff);
     EXPECT_EQ(i.collision.impact.omega_after, 0.0);
   }

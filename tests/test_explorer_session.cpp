@@ -206,8 +206,8 @@ TEST(ExplorerSession, AModelSwitchRestartsWithThatModelsCollisions) {
       const CollisionRecord& shown = session.history().impacts[k].record.collision;
       const CollisionRecord& e = engine.impacts[k].collision;
       EXPECT_EQ(session.history().impacts[k].record.hop, engine.impacts[k].hop) << k;
-      EXPECT_EQ(shown.has_geometry, e.has_geometry) << k;
-      EXPECT_EQ(shown.has_geometry, has_contact_geometry(model)) << k;
+      EXPECT_EQ(shown.impact.mode, e.impact.mode) << k;
+      EXPECT_EQ(shown.has_geometry(), has_contact_geometry(model)) << k;
       EXPECT_EQ(shown.impact.alpha, e.impact.alpha) << k;  // same bits
       EXPECT_EQ(shown.bed.x, e.bed.x) << k;
       EXPECT_EQ(shown.bed.y, e.bed.y) << k;

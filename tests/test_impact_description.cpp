@@ -78,7 +78,7 @@ TEST(ImpactDescription, KeysAreUniqueAndUnknownKeysThrow) {
 
 TEST(ImpactDescription, AFixedTakeOffHasNoContactRows) {
   CollisionRecord record;
-  record.has_geometry = false;
+  record.impact.mode = ImpactMode::FixedTakeoff;
   record.before.velocity = Eigen::Vector2d(0.3, -0.1);
   record.impact.velocity_after = Eigen::Vector2d(0.2, 0.2);
   const ImpactDescription rows = describe(record);

@@ -156,6 +156,7 @@ TEST(ImpulseLaw, AlphaFollowsEquation4) {
 TEST(ImpulseLaw, ModeNames) {
   EXPECT_EQ(impact_mode_name(ImpactMode::Stick), "stick");
   EXPECT_EQ(impact_mode_name(ImpactMode::Slip), "slip");
+  EXPECT_EQ(impact_mode_name(ImpactMode::FixedTakeoff), "takeoff");
 }
 
 TEST(ImpulseLaw, HeadOnImpactReversesNormalVelocityTimesE) {

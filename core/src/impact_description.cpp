@@ -108,7 +108,7 @@ ImpactDescription describe(const ImpactResult& impact, const GrainState& before)
 
 ImpactDescription describe(const CollisionRecord& collision) {
   std::vector<ImpactRow> rows;
-  if (collision.has_geometry) add_contact_rows(rows, collision.impact);
+  if (collision.has_geometry()) add_contact_rows(rows, collision.impact);
   add_motion_rows(rows, collision.impact, collision.before);
   return ImpactDescription(std::move(rows));
 }

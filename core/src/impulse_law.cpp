@@ -34,6 +34,8 @@ std::string_view impact_mode_name(ImpactMode mode) {
       return "stick";
     case ImpactMode::Slip:
       return "slip";
+    case ImpactMode::FixedTakeoff:
+      return "takeoff";
   }
   return "unknown";
 }

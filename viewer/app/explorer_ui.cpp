@@ -110,7 +110,7 @@ void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
   const auto with_unit = [&](const char* pattern, std::string_view key) {
     return std::string(pattern) + " " + std::string(d.at(key).unit);
   };
-  if (c.has_geometry) {
+  if (c.has_geometry()) {
     const ImpactRow& alpha = d.at("alpha");
     row((std::string(alpha.label) + " (" + equation_text(alpha) + ")").c_str(), "%.3f deg",
         degrees(alpha.number()));
@@ -138,7 +138,7 @@ void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
     char speed[48];
     std::snprintf(speed, sizeof speed, "|%s| %s", std::string(v.label).c_str(), when);
     row(speed, "%.3f u*", v.vector().norm() / u);
-    if (!c.has_geometry) continue;
+    if (!c.has_geometry()) continue;
     const ImpactRow& v_n = d.at(before ? "v_n_before" : "v_n_after");
     const ImpactRow& v_tau = d.at(before ? "v_tau_before" : "v_tau_after");
     row((std::string(v_n.label) + ", " + std::string(v_tau.label) + " " + when).c_str(),
@@ -152,7 +152,7 @@ void impact_rows(const CollisionRecord& c, const BedModelParameters& m,
   row((std::string(omega.label) + " before, after").c_str(),
       with_unit("%.1f, %.1f", omega.key).c_str(), d.at("omega_before").number(),
       omega.number());
-  if (c.has_geometry) {
+  if (c.has_geometry()) {
     const ImpactRow& normal = d.at("normal_impulse");
     const ImpactRow& tangential = d.at("tangential_impulse");
     row((std::string(normal.label) + ", " + std::string(tangential.label)).c_str(),
@@ -198,15 +198,13 @@ std::optional<std::uint64_t> collisions_table(const Session& s, std::optional<st
       ImGui::TableSetColumnIndex(2);
       ImGui::Text("%.2f", in_d.length(c.before.position.x()));
       ImGui::TableSetColumnIndex(3);
-      if (c.has_geometry) {
+      if (c.has_geometry()) {
         ImGui::Text("%.1f", degrees(c.impact.alpha));
       } else {
         ImGui::TextDisabled("-");
       }
       ImGui::TableSetColumnIndex(4);
-      ImGui::TextUnformatted(!c.has_geometry                      ? "takeoff"
-                             : c.impact.mode == ImpactMode::Stick ? "stick"
-                                                                  : "slip");
+      ImGui::TextUnformatted(impact_mode_name(c.impact.mode).data());
       ImGui::TableSetColumnIndex(5);
       ImGui::Text("%.2f, %.2f", c.before.velocity.norm() / u, c.impact.velocity_after.norm() / u);
     }
@@ -415,7 +413,7 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
     const BedModel model = segment.scene.bed_model.model;
     ImGui::Text("Collision %zu, ending hop %llu", *selected + 1,
                 static_cast<unsigned long long>(track.record.hop));
-    if (!c.has_geometry) {
+    if (!c.has_geometry()) {
       // Lee & Hsu: no collision angle, normal, mode or impulse to show.
       ImGui::TextWrapped("fixed take-off (Lee & Hsu 1994): no contact geometry");
     }
@@ -424,12 +422,12 @@ void ExplorerUi::collision_panel(ExplorerState& state) {
       ImGui::TableSetupColumn("value");
       row("time", "%.6f s", c.time);
       impact_rows(c, segment.scene.bed_model, in_d, u);
-      if (c.has_geometry && !has_bed_spheres(model)) {
+      if (c.has_geometry() && !has_bed_spheres(model)) {
         // Nino & Garcia, Loukertchenko et al.: the particle the draw implies.
         row("implied bed particle", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
             in_d.length(c.bed.x), in_d.length(c.bed.y));
         row("model", "%s", std::string(bed_model_citation(model)).c_str());
-      } else if (c.has_geometry) {
+      } else if (c.has_geometry()) {
         row("bed sphere", "r = %.3f D at (%.2f, %.3f) D", in_d.length(c.bed.r),
             in_d.length(c.bed.x), in_d.length(c.bed.y));
       }
@@ -681,7 +679,7 @@ void ExplorerUi::history_panel(ExplorerState& state) {
   for (const explorer::ImpactTrack& impact : s.history().impacts) {
     if (impact.position > s.position()) break;
     // A fixed take-off (Lee & Hsu) has no collision angle.
-    if (!impact.record.collision.has_geometry) {
+    if (!impact.record.collision.has_geometry()) {
       ++takeoffs;
       continue;
     }

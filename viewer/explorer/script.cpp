@@ -362,7 +362,7 @@ std::string state_json(const ExplorerState& state) {
   if (const std::optional<std::size_t> k = s.selected_impact()) {
     const ImpactRecord& r = s.history().impacts[*k].record;
     const CollisionRecord& c = r.collision;
-    if (c.has_geometry) {
+    if (c.has_geometry()) {
       // A level model's bed sphere is the particle it implies.
       j["collision"] = {{"number", *k + 1},
                         {"hop", r.hop},
@@ -373,10 +373,11 @@ std::string state_json(const ExplorerState& state) {
                         {"mode", impact_mode_name(c.impact.mode)},
                         {"has_geometry", true}};
     } else {
-      // Lee & Hsu: no angle, no bed particle; "takeoff" as collisions.csv.
+      // Lee & Hsu: no angle, no bed particle; the mode "takeoff" as in
+      // collisions.csv.
       j["collision"] = {{"number", *k + 1},
                         {"hop", r.hop},
-                        {"mode", "takeoff"},
+                        {"mode", impact_mode_name(c.impact.mode)},
                         {"has_geometry", false}};
     }
     j["collision"]["vx_after"] = exact(c.impact.velocity_after.x());

@@ -418,10 +418,10 @@ const ReferenceComparison& Session::reference_comparison() {
                                      ref.collision.before.velocity.norm());
   const BedModel bed_model = segment_at(hop.first_position).scene.bed_model.model;
   reference_->has_bed_spheres = has_bed_spheres(bed_model);
-  reference_->has_geometry = actual.collision.has_geometry;
+  reference_->has_geometry = actual.collision.has_geometry();
   reference_->same_sphere = actual.collision.bed.x == ref.collision.bed.x &&
                             actual.collision.bed.y == ref.collision.bed.y;
-  if (!actual.collision.has_geometry) reference_->alpha_error = 0.0;
+  if (!actual.collision.has_geometry()) reference_->alpha_error = 0.0;
   reference_->reference_evaluations = flown.hop.evaluations;
   return *reference_;
 }

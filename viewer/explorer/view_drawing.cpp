@@ -287,7 +287,7 @@ void draw_cursor_grain(render::Canvas& canvas, const Frame& f, const ViewLayers&
 void draw_collision_box(render::Canvas& canvas, const Frame& f, const ImpactTrack& track,
                         std::size_t number) {
   const CollisionRecord& c = track.record.collision;
-  const bool implied = c.has_geometry && !has_bed_spheres(model_of(f));
+  const bool implied = c.has_geometry() && !has_bed_spheres(model_of(f));
   const Point bed = f.in_d.centre(c.bed);
   const double r_b = f.in_d.length(c.bed.r);
   const Rect page = canvas.transform().page();
@@ -297,7 +297,7 @@ void draw_collision_box(render::Canvas& canvas, const Frame& f, const ImpactTrac
   // Symbols and units from the impact's rows (impact_description.hpp), as
   // the Collision panel and Fig. 7 have them.
   const ImpactDescription d = describe(c);
-  if (c.has_geometry) {
+  if (c.has_geometry()) {
     const ImpactRow& alpha = d.at("alpha");
     lines.push_back(std::string(alpha.symbol) + format(" = %.2f\u00b0", degrees(alpha.number())) +
                     ", " + std::string(d.at("mode").text()));
@@ -322,7 +322,7 @@ void draw_collision_box(render::Canvas& canvas, const Frame& f, const ImpactTrac
     std::snprintf(line, sizeof line, "implied bed particle r = %.3f D at x = %.2f D (%s)", r_b,
                   bed.x, model_name(f).c_str());
     lines.push_back(line);
-  } else if (c.has_geometry) {
+  } else if (c.has_geometry()) {
     std::snprintf(line, sizeof line, "bed sphere r = %.3f D at x = %.2f D", r_b, bed.x);
     lines.push_back(line);
   } else {
@@ -352,10 +352,10 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
   const ImpactResult& i = c.impact;
   // A bed sphere struck (sphere beds), the bed particle a level model
   // implies at the grain's centre minus R n, or none (Lee & Hsu).
-  const bool implied = c.has_geometry && !has_bed_spheres(model_of(f));
+  const bool implied = c.has_geometry() && !has_bed_spheres(model_of(f));
   const Point bed = f.in_d.centre(c.bed);
   const double r_b = f.in_d.length(c.bed.r);
-  if (!c.has_geometry) {
+  if (!c.has_geometry()) {
     // No particle, no normal: the grain takes off where its lowest point
     // reached the impact level.
   } else if (implied) {
@@ -379,12 +379,12 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
                         {{palette::kContact, 1.6, {}}, palette::kContact.with_alpha(0.55)});
   }
   const Eigen::Vector2d touching_m =
-      c.has_geometry ? Eigen::Vector2d(i.contact_point + 0.5 * f.D * i.normal) : c.before.position;
+      c.has_geometry() ? Eigen::Vector2d(i.contact_point + 0.5 * f.D * i.normal) : c.before.position;
   const Point touching = in_d(f, touching_m);
   // A ghost of the grain where it touched.
   render::draw_grain(canvas, f.in_d, touching_m, 0.5 * f.D,
                      {{palette::kGrain, 1.0, {3.0, 2.0}}, std::nullopt});
-  if (!c.has_geometry && layers.labels) {
+  if (!c.has_geometry() && layers.labels) {
     // Under the take-off, in the band, a row below the impact level's label.
     TextStyle takeoff;
     takeoff.size = 13.0;
@@ -395,7 +395,7 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
     canvas.page_text({at.x, below_label_row(canvas, f)},
                      "fixed take-off " + takeoff_text(segment_of(f, track)), takeoff);
   }
-  if (layers.contact && c.has_geometry) {
+  if (layers.contact && c.has_geometry()) {
     // n and tau at the contact point (Fig. 7), alpha from the vertical at
     // the bed sphere's centre (eq. 4): arrows of 1 D, or of kMinArrowPixels
     // when the view is zoomed out, the angle drawn over them.

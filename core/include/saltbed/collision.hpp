@@ -37,9 +37,9 @@ struct CollisionRecord {
   // The impact is then resolved with the grain moved out along n to touch.
   double overlap_at_trigger = 0.0;
   SectionSnapshot section;
-  // False for a model without contact geometry (Lee & Hsu's fixed
-  // take-off): alpha, the normal and the bed sphere mean nothing then.
-  bool has_geometry = true;
+  // False for a fixed take-off (ImpactMode::FixedTakeoff, a model without
+  // contact geometry): alpha, the normal and the bed sphere mean nothing then.
+  bool has_geometry() const { return impact.mode != ImpactMode::FixedTakeoff; }
 };
 
 struct CollisionSearchOptions {

@@ -116,12 +116,16 @@ struct GrainState {
   double omega = 0.0;                                  // rad/s, counterclockwise-positive
 };
 
+// How the grain left the bed.
 enum class ImpactMode {
   Stick,  // the contact point stops: v_tauC+ = 0 (eq. 10)
   Slip,   // the contact point keeps slipping, Coulomb friction (eq. 11)
+  // No impulse law: the model sets the take-off (Lee & Hsu, lee_hsu.hpp);
+  // the collision has no contact geometry.
+  FixedTakeoff,
 };
 
-// "stick" or "slip".
+// "stick", "slip" or "takeoff" (the mode column of collisions.csv).
 std::string_view impact_mode_name(ImpactMode mode);
 
 struct ImpactResult {

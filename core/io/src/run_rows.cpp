@@ -128,7 +128,7 @@ void write_collision_row(std::ostream& out, const ImpactRecord& record) {
   const ImpactResult& i = c.impact;
   out << record.trajectory << ',' << record.hop << ',' << n(c.time) << ','
       << n(c.before.position.x()) << ',' << n(c.before.position.y()) << ',';
-  if (c.has_geometry) {
+  if (c.has_geometry()) {
     out << n(c.bed.x) << ',' << n(c.bed.y) << ',' << n(c.bed.r) << ',' << n(i.alpha) << ','
         << n(i.contact_point.x()) << ',' << n(i.contact_point.y()) << ',' << n(i.normal.x())
         << ',' << n(i.normal.y()) << ',';
@@ -140,7 +140,7 @@ void write_collision_row(std::ostream& out, const ImpactRecord& record) {
       << n(c.before.velocity.x()) << ',' << n(c.before.velocity.y()) << ',' << n(c.before.omega)
       << ',' << n(i.velocity_after.x()) << ',' << n(i.velocity_after.y()) << ','
       << n(i.omega_after) << ',' << n(i.v_n_before) << ',' << n(i.v_tau_before) << ','
-      << n(i.v_tau_contact_before) << ',' << (c.has_geometry ? impact_mode_name(i.mode) : "takeoff")
+      << n(i.v_tau_contact_before) << ',' << impact_mode_name(i.mode)
       << ','
       << n(i.normal_impulse) << ',' << n(i.tangential_impulse) << ',' << n(i.energy_before)
       << ',' << n(i.energy_after) << ',' << n(record.penetration) << '\n';
@@ -197,14 +197,14 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv)
     rebound_vx.add(number_of(kCollisionVxAfter));
     rebound_vy.add(number_of(kCollisionVyAfter));
     // A fixed take-off (Lee & Hsu) has no collision angle and no mode.
-    if (f[kCollisionMode] == "takeoff") {
+    if (f[kCollisionMode] == impact_mode_name(ImpactMode::FixedTakeoff)) {
       ++takeoff;
       return;
     }
     const double a = number_of(kCollisionAlpha);
     alpha.add(static_cast<std::uint64_t>(number_of(kCollisionTrajectory)), a);
     alpha_histogram.add(a);
-    (f[kCollisionMode] == "stick" ? stick : slip) += 1;
+    (f[kCollisionMode] == impact_mode_name(ImpactMode::Stick) ? stick : slip) += 1;
   });
   const double impacts = static_cast<double>(stick + slip);
   return {{"count", stick + slip + takeoff},

@@ -43,8 +43,8 @@ CollisionRecord lee_hsu_collision(const HopContext& context, double t, const Gra
   result.energy_before = kinetic_energy(inertia, before.velocity, before.omega);
   result.energy_after = kinetic_energy(inertia, v, 0.0);
   result.inertia = inertia;
+  result.mode = ImpactMode::FixedTakeoff;
   collision.bed = {before.position.x(), before.position.y() - r, 0.0};
-  collision.has_geometry = false;
   return collision;
 }
 
