@@ -77,14 +77,6 @@ nlohmann::json effects_json(const Effects& e) {
   return effects;
 }
 
-std::string stage_name(RunStage stage) {
-  switch (stage) {
-    case RunStage::Saltation: return "saltation";
-    case RunStage::Collision: return "collision";
-    case RunStage::Bed: return "bed";
-  }
-  return "unknown";
-}
 
 // The saltation stage: trajectories [first, last) as an ensemble, each
 // written to its own files in `partial`.
@@ -212,7 +204,7 @@ std::string stage_header(const std::string& file) {
 nlohmann::json run_summary(const Scene& scene, const SaltationSetup* setup, std::uint64_t first,
                            std::uint64_t count, const fs::path& out) {
   nlohmann::json summary = {{"scene", scene.name},
-                            {"stage", stage_name(scene.run.stage)},
+                            {"stage", descriptor_name(kRunStageDescriptors, scene.run.stage)},
                             {"scene_toml", scene_to_toml(scene)},
                             {"trajectories", {{"first", first}, {"count", count}}}};
   if (scene.run.stage == RunStage::Bed) {

@@ -87,13 +87,13 @@ void BedGenerator::place_first(std::uint64_t& spent) {
                            parameters_.mean_radius() + parameters_.radius_sd() * z_r};
     last_draw_ = candidate;
     if (candidate.r > 0.0) {
-      last_rejection_ = -1;
+      last_rejection_.reset();
       window_.assign(1, {candidate, IntervalSet(Interval{candidate.left(), candidate.right()})});
       pending_.push_back({candidate, {}, 0});
       return;
     }
-    last_rejection_ = static_cast<int>(Rejection::NonPositiveRadius);
-    ++statistics_.rejected[last_rejection_];
+    last_rejection_ = Rejection::NonPositiveRadius;
+    ++statistics_.rejected[static_cast<std::size_t>(*last_rejection_)];
   }
   throw_budget_spent();
 }
@@ -108,13 +108,13 @@ bool BedGenerator::draw_successor(std::uint64_t& spent, std::uint64_t patience) 
     ++statistics_.draws;
     ++spent;
     Sphere candidate{window_.back().sphere.x, y_sd * z_y, r_mean + r_sd * z_r};
-    const int verdict = test(candidate);
+    const std::optional<Rejection> verdict = test(candidate);
     last_draw_ = candidate;
-    if (verdict < 0) {
+    if (!verdict) {
       accept(candidate);
       return true;
     }
-    ++statistics_.rejected[verdict];
+    ++statistics_.rejected[static_cast<std::size_t>(*verdict)];
   }
   return false;
 }
@@ -124,7 +124,7 @@ void BedGenerator::throw_budget_spent() const {
   message << "bed generator: " << parameters_.max_draws_per_sphere
           << " draws (max_draws_per_sphere) were spent on sphere " << statistics_.kept + 1
           << " without a sphere that fits (last reason: "
-          << (last_rejection_ >= 0 ? rejection_name(static_cast<Rejection>(last_rejection_))
+          << (last_rejection_ ? rejection_name(*last_rejection_)
                                    : "dead end")
           << "); the parameters (" << describe(parameters_)
           << ") cannot produce a dense bed of spheres all seen from above";
@@ -147,9 +147,9 @@ std::optional<double> eq2_touching_x(const Sphere& previous, double radius, doub
   return previous.x + std::sqrt(reach * reach - dy * dy);
 }
 
-int BedGenerator::test(Sphere& candidate) {
+std::optional<Rejection> BedGenerator::test(Sphere& candidate) {
   auto reject = [this](Rejection reason) {
-    last_rejection_ = static_cast<int>(reason);
+    last_rejection_ = reason;
     return last_rejection_;
   };
   if (!(candidate.r > 0.0)) return reject(Rejection::NonPositiveRadius);
@@ -190,8 +190,8 @@ int BedGenerator::test(Sphere& candidate) {
   }
   if (!is_visible(candidate_visible_, candidate)) return reject(Rejection::Shadowed);
 
-  last_rejection_ = -1;
-  return -1;
+  last_rejection_.reset();
+  return std::nullopt;
 }
 
 void BedGenerator::accept(const Sphere& candidate) {

@@ -61,9 +61,12 @@ const std::array<ModelEntry, kBedModelCount> kModels{{
      &bed::lee_hsu_collision},
 }};
 
-constexpr std::array<BedModel, kBedModelCount> kOrder{
-    BedModel::Kharlamov, BedModel::SekineKikkawa, BedModel::NinoGarcia,
-    BedModel::Loukertchenko, BedModel::LeeHsu};
+// The models in the table's order, the paper's first.
+const std::array<BedModel, kBedModelCount> kOrder = [] {
+  std::array<BedModel, kBedModelCount> order{};
+  for (std::size_t i = 0; i < kModels.size(); ++i) order[i] = kModels[i].model;
+  return order;
+}();
 
 const ModelEntry& entry(BedModel model) {
   for (const ModelEntry& e : kModels) {

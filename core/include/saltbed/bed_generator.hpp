@@ -55,9 +55,9 @@ class BedGenerator {
   // Statistics of the spheres returned so far and of every draw made.
   const BedStatistics& statistics() const { return statistics_; }
 
-  // Why the most recent draw was rejected, or -1 if it was kept; together
+  // Why the most recent draw was rejected, or none if it was kept; together
   // with last_draw() it lets figures show a real rejected draw (Fig. 5).
-  int last_rejection() const { return last_rejection_; }
+  std::optional<Rejection> last_rejection() const { return last_rejection_; }
   // The most recent draw, placed by eq. 2 where that was possible.
   const Sphere& last_draw() const { return last_draw_; }
 
@@ -84,8 +84,8 @@ class BedGenerator {
   // draws in a row are rejected (false). Throws LimitError past the budget.
   bool draw_successor(std::uint64_t& spent, std::uint64_t patience);
   // Places `candidate` by eq. 2 (where it can touch the previous sphere) and
-  // applies the rules; -1 if it is kept, else the Rejection.
-  int test(Sphere& candidate);
+  // applies the rules; none if it is kept, else the Rejection.
+  std::optional<Rejection> test(Sphere& candidate);
   void accept(const Sphere& candidate);
   void commit(const Sphere& sphere);
   [[noreturn]] void throw_budget_spent() const;
@@ -103,7 +103,7 @@ class BedGenerator {
   IntervalSet candidate_visible_;
   bool has_committed_ = false;
   double last_committed_x_ = 0.0;
-  int last_rejection_ = -1;
+  std::optional<Rejection> last_rejection_;
   Sphere last_draw_;
 };
 
