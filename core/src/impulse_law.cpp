@@ -17,7 +17,10 @@ namespace saltbed {
 
 namespace {
 
+// The message is built only for a value that fails: the impulse law runs
+// once per impact and must not allocate on the way.
 void require_finite(double value, const char* what) {
+  if (std::isfinite(value)) return;
   saltbed::require_finite(value, std::string("impact: ") + what);
 }
 

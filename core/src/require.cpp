@@ -19,16 +19,6 @@ bool two_ends(const Range& range) {
 
 }  // namespace
 
-bool Range::contains(double value) const {
-  // Written as !(value > low) and so on, so that NaN fails too.
-  if (!std::isfinite(value)) return false;
-  if (low_end == End::Open && !(value > low)) return false;
-  if (low_end == End::Closed && !(value >= low)) return false;
-  if (high_end == End::Open && !(value < high)) return false;
-  if (high_end == End::Closed && !(value <= high)) return false;
-  return true;
-}
-
 std::string Range::bare_text() const {
   if (two_ends(*this)) {
     return std::string(low_end == End::Open ? "(" : "[") + bound_text(low, low_text) + ", " +
@@ -60,22 +50,10 @@ std::string requirement_text(const Range& range, std::string_view unit) {
   return text;
 }
 
-void require_in(double value, const Range& range, std::string_view what, std::string_view unit) {
-  if (range.contains(value)) return;
+void throw_out_of_range(double value, const Range& range, std::string_view what,
+                        std::string_view unit) {
   throw InputError(std::string(what) + " " + requirement_text(range, unit) + ", got " +
                    shortest_text(value));
-}
-
-void require_positive(double value, std::string_view what, std::string_view unit) {
-  require_in(value, kPositive, what, unit);
-}
-
-void require_non_negative(double value, std::string_view what, std::string_view unit) {
-  require_in(value, kNonNegative, what, unit);
-}
-
-void require_finite(double value, std::string_view what, std::string_view unit) {
-  require_in(value, kAnyFinite, what, unit);
 }
 
 }  // namespace saltbed

@@ -34,8 +34,16 @@ struct Range {
     return {low_end, low, low_text, high_end, high, high_text};
   }
 
-  // Finite and within both ends.
-  bool contains(double value) const;
+  // Finite and within both ends. Inline: the checks run on every impact.
+  // Written as !(value > low) and so on, so that NaN fails too.
+  constexpr bool contains(double value) const {
+    if (!(value - value == 0.0)) return false;  // NaN or an infinity
+    if (low_end == End::Open && !(value > low)) return false;
+    if (low_end == End::Closed && !(value >= low)) return false;
+    if (high_end == End::Open && !(value < high)) return false;
+    if (high_end == End::Closed && !(value <= high)) return false;
+    return true;
+  }
   // "> 0", ">= 0", "in [0, 1]", "in [0, pi/4)"; "finite" without ends.
   std::string text() const;
   // "[0, 1]" for two ends, otherwise text(): the form of a table column.
@@ -50,12 +58,25 @@ inline constexpr Range kNonNegative = Range::at_least(0.0);
 // as a message states it; the unit in parentheses when not empty.
 std::string requirement_text(const Range& range, std::string_view unit = {});
 
+// Throws InputError("<what> <requirement>, got <value>").
+[[noreturn]] void throw_out_of_range(double value, const Range& range, std::string_view what,
+                                     std::string_view unit);
+
 // Throws InputError("<what> <requirement>, got <value>") unless the range
-// contains the value.
-void require_in(double value, const Range& range, std::string_view what,
-                std::string_view unit = {});
-void require_positive(double value, std::string_view what, std::string_view unit = {});
-void require_non_negative(double value, std::string_view what, std::string_view unit = {});
-void require_finite(double value, std::string_view what, std::string_view unit = {});
+// contains the value. The test is inline, the message built only on failure.
+inline void require_in(double value, const Range& range, std::string_view what,
+                       std::string_view unit = {}) {
+  if (!range.contains(value)) throw_out_of_range(value, range, what, unit);
+}
+inline void require_positive(double value, std::string_view what, std::string_view unit = {}) {
+  require_in(value, kPositive, what, unit);
+}
+inline void require_non_negative(double value, std::string_view what,
+                                 std::string_view unit = {}) {
+  require_in(value, kNonNegative, what, unit);
+}
+inline void require_finite(double value, std::string_view what, std::string_view unit = {}) {
+  require_in(value, kAnyFinite, what, unit);
+}
 
 }  // namespace saltbed
