@@ -134,11 +134,13 @@ StepEvent TrajectoryStepper::advance(SaltationObserver& observer) {
     }
     if (auto* end = std::get_if<HopEnd>(&at_start)) return finish(std::move(*end), observer);
   }
-  std::variant<FlightStep, HopEnd> integrated = integrate_step();
-  if (auto* end = std::get_if<HopEnd>(&integrated)) return finish(std::move(*end), observer);
-  const FlightStep& raw = std::get<FlightStep>(integrated);
+  std::optional<StepPath> integrated;
+  if (std::optional<HopEnd> end = integrate_step(integrated)) {
+    return finish(std::move(*end), observer);
+  }
+  const StepPath& step = *integrated;
+  const FlightStep& raw = step.step();
   if (std::optional<HopEnd> end = left_model_range(raw)) return finish(std::move(*end), observer);
-  const StepPath step(raw);
   const double apex_before_step = hop_.apex_y;
   double top_time = raw.t0;
   if (std::optional<HopEnd> end = track_apex(step, &top_time)) {
@@ -183,14 +185,15 @@ std::optional<HopEnd> TrajectoryStepper::exceeded_hop_bounds() const {
   return std::nullopt;
 }
 
-std::variant<FlightStep, HopEnd> TrajectoryStepper::integrate_step() {
+std::optional<HopEnd> TrajectoryStepper::integrate_step(std::optional<StepPath>& step) {
   const double elapsed = t_ - hop_.t_start;
   try {
     EvaluationMeter meter(*model_, hop_.evaluations);
-    FlightStep raw = integrator_->advance(
-        t_, state_, rate_, setup_->scene().numerics.max_hop_duration - elapsed, history_.get());
+    // Built in place: the step's dense output is copied once.
+    step.emplace(integrator_->advance(
+        t_, state_, rate_, setup_->scene().numerics.max_hop_duration - elapsed, history_.get()));
     ++hop_.steps;
-    return raw;
+    return std::nullopt;
   } catch (const LimitError& e) {
     return HopEnd{HopOutcome::StepLimit, e.what(), std::nullopt};
   }

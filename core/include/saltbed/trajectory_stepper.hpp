@@ -78,8 +78,9 @@ class TrajectoryStepper {
   // The phases of advance(), in order.
   // The hop's own bounds (numerics.max_steps_per_hop, max_hop_duration).
   std::optional<HopEnd> exceeded_hop_bounds() const;
-  // One integrator step from the committed state, or the end of the hop.
-  std::variant<FlightStep, HopEnd> integrate_step();
+  // One integrator step from the committed state into `step`, or the end
+  // of the hop.
+  std::optional<HopEnd> integrate_step(std::optional<StepPath>& step);
   // The end of the hop when the step left the model's range (not finite,
   // too fast, through the bed).
   std::optional<HopEnd> left_model_range(const FlightStep& raw) const;
