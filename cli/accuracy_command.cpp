@@ -83,6 +83,8 @@ void write_effects_csv(const fs::path& file, const std::vector<EffectRow>& rows)
   out.commit();
 }
 
+// Long but linear: the study, then each of its files and the printed
+// summary in the order they are written.
 void run_accuracy(const AccuracyCommandOptions& options) {
   if (!(options.length_target > 0.0)) throw InputError("--target must be > 0 (D)");
   const fs::path assets(options.assets);

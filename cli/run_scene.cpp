@@ -235,6 +235,9 @@ void write_json(const fs::path& file, const nlohmann::json& json) {
   output.commit();
 }
 
+// Long but linear, in the order a run happens: the shard's range, the
+// trajectories with their progress bar, the files joined in trajectory
+// order, then the summaries; every step must finish before the next.
 SceneRunResult run_scene(const Scene& scene, const fs::path& out, const SceneRunOptions& options) {
   const Shard shard = options.shard;
   if (shard.count > scene.run.trajectories) {

@@ -50,6 +50,7 @@ constexpr double kLevelPathDiameters = 20.0;
 
 nlohmann::json vector_json(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 
+// Long but linear: the section, then its JSON or CSV rows field by field.
 void run_section(const SectionOptions& options) {
   for (double value : {options.x, options.y, options.vx, options.vy}) {
     if (!std::isfinite(value)) throw InputError("section: --x, --y, --vx, --vy must be finite");

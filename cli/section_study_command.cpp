@@ -55,6 +55,7 @@ void write_density(const std::filesystem::path& file, double l, const DensityPro
   output.commit();
 }
 
+// Long but linear: the study, then each output file in turn.
 void run_study(const StudyOptions& options) {
   if (options.sections < 64 || options.paths < 64) {
     throw InputError("section-study: --sections and --paths must be at least 64");

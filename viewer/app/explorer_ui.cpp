@@ -572,6 +572,8 @@ void ExplorerUi::scene_panel(ExplorerState& state) {
   }
 }
 
+// Long but linear: one ImGui widget after another, in the order the panel
+// shows them.
 void ExplorerUi::numerics_panel(ExplorerState& state) {
   Session& s = *state.session;
   const explorer::Segment& segment = s.segment_at(s.position());

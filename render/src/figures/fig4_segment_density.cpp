@@ -48,6 +48,8 @@ void dimension(Canvas& canvas, double a, double b, double y, const std::string& 
 
 }  // namespace
 
+// Long but linear: the figure is drawn top to bottom, each block a panel
+// element in the order the reader meets it; nothing in it repeats.
 void draw_fig4_segment_density(Canvas& canvas, const FigureContext& context) {
   constexpr double kAD = 1.5;        // segment length, in d_eq (d_eq = 1)
   constexpr double kA = 0.0;

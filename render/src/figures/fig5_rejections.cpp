@@ -89,6 +89,8 @@ double clarity(const Case& c) {
 
 // Searches the rejected draws among the first kSpheres spheres of the bed for
 // the clearest example of each of the four cases.
+// Long because each of the four cases has its own test of clearness,
+// written side by side so that they can be compared.
 std::array<std::optional<Case>, 4> find_cases(std::uint64_t seed) {
   BedParameters bed;  // d_mean = 1: the figure is in units of d_mean
   bed.sigma_r = 0.3;

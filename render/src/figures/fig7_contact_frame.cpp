@@ -158,7 +158,8 @@ ContactFrameStyle fig7_frame_style(double arrow_length) {
 }
 
 // The drawing on the left: the two spheres, the contact frame, the
-// velocities and the spins, to scale in D.
+// velocities and the spins, to scale in D. Long but linear: one glyph after
+// another, each placed against the ones before it.
 void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, double r) {
   const GrainState& before = shown.before;
   const Sphere& bed = shown.bed;
@@ -250,6 +251,7 @@ void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, do
 }
 
 // The numbers of the impact on the right, from its rows (describe).
+// Long but linear: the table of numbers, row after row as printed.
 void draw_impact_numbers(Canvas& canvas, const Scene& scene, const ShownImpact& shown) {
   const GrainState& before = shown.before;
   const ImpactResult& impact = shown.impact;

@@ -27,6 +27,7 @@ void square(Canvas& canvas, Point at, double size, const Color& fill, const Stro
 
 }  // namespace
 
+// Long but linear: the table drawn column by column, row by row.
 void draw_table1(Canvas& canvas, const FigureContext& context) {
   Table1Options options;
   options.particles = 10000;

@@ -190,6 +190,8 @@ void draw_trajectory_legend(Canvas& canvas, double left, double right, double le
 
 }  // namespace
 
+// Long but linear: the run, then the figure drawn top to bottom (its parts
+// are the functions above).
 void draw_trajectory(Canvas& canvas, const FigureContext& context) {
   Scene scene = context.scene;
   scene.seed = context.seed;
