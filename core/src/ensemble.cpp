@@ -30,10 +30,13 @@ EnsembleResult run_ensemble(const SaltationSetup& setup, const EnsembleOptions& 
   EnsembleResult result;
   result.trajectories.resize(options.count);
   std::vector<char> ran(options.count, 0);
+  // Resolved once (u* from the Shields curve); each trajectory builds its
+  // own model from them for its own evaluation counter.
+  const FlightParameters flight = setup.flight();
   parallel_for(options.count, options.threads, [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;
     const std::uint64_t trajectory = options.first + k;
-    const FlightModel model(setup.flight());
+    const FlightModel model(flight);
     std::unique_ptr<SaltationObserver> observer = observers(trajectory);
     result.trajectories[k] = simulate_trajectory(setup, model, trajectory, *observer);
     observer->on_trajectory_end(trajectory, result.trajectories[k]);

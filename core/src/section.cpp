@@ -5,19 +5,20 @@
 #include <limits>
 #include <string>
 
+#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/random_stream.hpp"
 #include "saltbed/table1.hpp"
 
 namespace saltbed {
 
+// The names are the section-start descriptors' (descriptors.hpp).
 std::string_view section_start_name(SectionStart start) {
-  return start == SectionStart::Paper ? "paper" : "stationary";
+  return descriptor_name(kSectionStartDescriptors, start);
 }
 
 SectionStart parse_section_start(std::string_view name) {
-  if (name == "stationary") return SectionStart::Stationary;
-  if (name == "paper") return SectionStart::Paper;
+  if (const auto* row = find_descriptor_named(kSectionStartDescriptors, name)) return row->value;
   throw InputError("section start must be \"stationary\" or \"paper\", got \"" +
                    std::string(name) + "\"");
 }

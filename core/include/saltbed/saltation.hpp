@@ -132,6 +132,11 @@ class SaltationSetup {
   // Throws InputError when the scene gives no usable u*.
   FlightParameters flight() const { return flight_parameters(scene_); }
   double trigger_height() const { return trigger_height_; }
+  // The grain centre's height when its lowest point is at the trigger
+  // height (m): where the bed interactions search.
+  double trigger_centre_height() const {
+    return trigger_height_ + 0.5 * scene_.particle.diameter;
+  }
   double rest_speed() const { return rest_speed_; }
 
  private:

@@ -1,21 +1,15 @@
 #include "level_bed.hpp"
 
-#include <cmath>
-#include <string>
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <string>
 
 #include "saltbed/error.hpp"
 
 namespace saltbed::bed {
 
 namespace {
-
-// The grain centre's height when its lowest point is at the impact level
-// (the level models' trigger height, bed_model.hpp).
-double level(const SaltationSetup& setup) {
-  return setup.trigger_height() + 0.5 * setup.scene().particle.diameter;
-}
 
 // No bed is built: an impact happens when the grain's lowest point descends
 // to the impact level (bed_model.hpp impact_level), where the model's
@@ -48,7 +42,7 @@ class LevelBed final : public BedInteraction {
                          double top_time) override {
     // After an impact the grain starts at the level, rising: only a later
     // descent through it is the next impact.
-    const double height = level(context.setup);
+    const double height = context.setup.trigger_centre_height();
     const double t0 = step.step().t0;
     double from = t0;
     if (step.position(t0).y() <= height) from = std::max(from, top_time);

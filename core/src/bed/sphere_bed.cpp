@@ -90,7 +90,7 @@ class SphereBed final : public BedInteraction {
 
   void after_flight(const HopContext& context, const FlightState& state) override {
     // Out of reach of every sphere: the next descent meets a new section.
-    if (section_ && state.position.y() > level(context.setup)) section_.reset();
+    if (section_ && state.position.y() > context.setup.trigger_centre_height()) section_.reset();
   }
 
   const Section* section() const override { return section_ ? &*section_ : nullptr; }
@@ -113,18 +113,13 @@ class SphereBed final : public BedInteraction {
   }
 
  private:
-  // Centre height of the trigger.
-  static double level(const SaltationSetup& setup) {
-    return setup.trigger_height() + 0.5 * setup.scene().particle.diameter;
-  }
-
   // Builds the section when the grain descends through the trigger on this
   // step; returns the time from which the step is searched for contacts.
   double build_section_on(const HopContext& context, const StepPath& step) {
     const double t0 = step.step().t0;
     if (section_) return t0;
     const std::optional<double> trigger =
-        first_time_at_or_below(step, level(context.setup), t0, step.step().t1);
+        first_time_at_or_below(step, context.setup.trigger_centre_height(), t0, step.step().t1);
     if (!trigger || !(step.velocity(*trigger).y() < 0.0)) return t0;
     section_.emplace(context.setup.section(), step.position(*trigger).x(),
                      context.setup.scene().seed, context.trajectory, sections_built_++);
