@@ -192,6 +192,28 @@ TEST(SceneSchema, DocsKeyTablesAreUpToDate) {
   }
 }
 
+TEST(SceneSchema, DocsWithoutTheMarkOfATableAreRefused) {
+  // No marks at all: nothing would be regenerated, and --check would pass.
+  EXPECT_THROW(update_scene_docs("# Scenes\n\nprose only\n"), InputError);
+  EXPECT_THROW(update_scene_docs(""), InputError);
+  // Every mark but the fluid's: the fluid's keys would be undocumented.
+  const std::string file = kAssets + "/../docs/scenes.md";
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in) << file;
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::size_t begin = text.find("<!-- keys: fluid -->");
+  const std::size_t end = text.find("<!-- /keys -->", begin);
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  text.erase(begin, end + std::string("<!-- /keys -->").size() - begin);
+  try {
+    update_scene_docs(text);
+    ADD_FAILURE() << "a document without the fluid's mark was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("keys: fluid"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneSchema, RangesReadAsTheirText) {
   EXPECT_EQ(kPositive.text(), "> 0");
   EXPECT_EQ(kNonNegative.text(), ">= 0");

@@ -91,6 +91,7 @@ std::string scene_key_table(std::string_view tables) {
 std::string update_scene_docs(std::string_view text) {
   std::string out;
   std::size_t at = 0;
+  std::vector<std::string> covered;  // the tables the marks name
   while (true) {
     const std::size_t begin = text.find(kBegin, at);
     if (begin == std::string_view::npos) break;
@@ -103,7 +104,17 @@ std::string update_scene_docs(std::string_view text) {
     const std::string_view tables = text.substr(begin + kBegin.size(), names_end - begin -
                                                                          kBegin.size());
     out.append(text.substr(at, body - at)).append("\n").append(scene_key_table(tables));
+    for (std::string& name : split_words(tables)) covered.push_back(std::move(name));
     at = end;
+  }
+  // Every key must stand in some table: a document without the marks, or
+  // without the mark of a table the schema has, would pass as up to date
+  // while it documents none or only part of the keys.
+  for (const SceneKey& key : scene_keys()) {
+    if (std::find(covered.begin(), covered.end(), key.table()) != covered.end()) continue;
+    const std::string table = key.table().empty() ? "top" : std::string(key.table());
+    throw InputError("scene docs: no \"<!-- keys: " + table + " -->\" mark for the key " +
+                     std::string(key.path) + ": every table of the scene schema needs one");
   }
   out.append(text.substr(at));
   return out;

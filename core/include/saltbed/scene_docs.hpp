@@ -20,7 +20,8 @@ namespace saltbed {
 std::string scene_key_table(std::string_view tables);
 
 // `text` with every marked table regenerated. Throws InputError for a mark
-// without its end or naming a table the schema does not have.
+// without its end or naming a table the schema does not have, and when a
+// table of the schema has no mark (a document without the marks included).
 std::string update_scene_docs(std::string_view text);
 
 }  // namespace saltbed
