@@ -4,11 +4,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "saltbed/bed_generator.hpp"
-#include "saltbed/contact.hpp"
-#include "saltbed/path.hpp"
-#include "saltbed/section.hpp"
-#include "saltbed/table1.hpp"
+#include "saltbed/bed/bed_generator.hpp"
+#include "saltbed/contact/contact.hpp"
+#include "saltbed/contact/path.hpp"
+#include "saltbed/section/section.hpp"
+#include "saltbed/studies/table1.hpp"
 
 namespace {
 

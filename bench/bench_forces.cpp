@@ -8,10 +8,10 @@
 
 #include <cstdint>
 
-#include "saltbed/basset.hpp"
-#include "saltbed/drag_law.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/scene_flight.hpp"
+#include "saltbed/forces/basset.hpp"
+#include "saltbed/forces/drag_law.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/scene/scene_flight.hpp"
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <atomic>
 #include <string>
 
-#include "saltbed/ensemble.hpp"
-#include "saltbed/impulse_law.hpp"
-#include "saltbed/parallel.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/ensemble/ensemble.hpp"
+#include "saltbed/impulse/impulse_law.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/support/parallel.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace {
 

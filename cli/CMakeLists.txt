@@ -14,7 +14,7 @@ add_executable(saltbed
   section_command.cpp
   section_study_command.cpp
   table1_command.cpp)
-target_link_libraries(saltbed PRIVATE saltbed::core saltbed::io saltbed::compile_options
+target_link_libraries(saltbed PRIVATE saltbed::core saltbed::io saltbed::support saltbed::compile_options
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The commands that draw (figures, accuracy, compare) exist when the render
 # module is built.

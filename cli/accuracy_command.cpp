@@ -11,13 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "saltbed/io/output_file.hpp"
-#include "saltbed/accuracy_study.hpp"
-#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/io/output_file.hpp"
 #include "saltbed/render/figures.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_schema.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_schema.hpp"
+#include "saltbed/studies/accuracy_study.hpp"
 
 namespace saltbed::cli {
 

@@ -6,9 +6,9 @@
 
 #include "bed_json.hpp"
 #include "commands.hpp"
-#include "saltbed/io/output_file.hpp"
-#include "saltbed/bed_generator.hpp"
+#include "saltbed/bed/bed_generator.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/io/output_file.hpp"
 
 namespace saltbed::cli {
 

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "saltbed/bed_parameters.hpp"
-#include "saltbed/bed_statistics.hpp"
-#include "saltbed/running_stats.hpp"
+#include "saltbed/bed/bed_parameters.hpp"
+#include "saltbed/bed/bed_statistics.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 
 namespace saltbed::cli {
 

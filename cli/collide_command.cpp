@@ -3,7 +3,7 @@
 //
 // Units are SI: positions and radii in m, velocities in m/s, omega in rad/s
 // (counterclockwise-positive, x downstream, y up), impulses in N s, energies
-// in J. See saltbed/impulse_law.hpp for the contact frame and the signs.
+// in J. See saltbed/impulse/impulse_law.hpp for the contact frame and the signs.
 
 #include <iostream>
 #include <memory>
@@ -16,8 +16,8 @@
 
 #include "commands.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/impact_description.hpp"
-#include "saltbed/impulse_law.hpp"
+#include "saltbed/impulse/impact_description.hpp"
+#include "saltbed/impulse/impulse_law.hpp"
 
 namespace saltbed::cli {
 

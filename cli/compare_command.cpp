@@ -22,10 +22,10 @@
 #include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/angles.hpp"
-#include "saltbed/bed_model.hpp"
+#include "saltbed/bed/bed_model.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
 
 namespace saltbed::cli {
 

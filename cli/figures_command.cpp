@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
 
 namespace saltbed::cli {
 

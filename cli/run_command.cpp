@@ -17,7 +17,7 @@
 #include "override_options.hpp"
 #include "run_scene.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
 
 namespace saltbed::cli {
 

@@ -12,16 +12,16 @@
 #include <thread>
 #include <unistd.h>
 
+#include "saltbed/bed/bed_generator.hpp"
+#include "saltbed/ensemble/ensemble.hpp"
+#include "saltbed/error.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/impulse/collision.hpp"
 #include "saltbed/io/output_file.hpp"
 #include "saltbed/io/run_rows.hpp"
-#include "saltbed/bed_generator.hpp"
-#include "saltbed/collision.hpp"
-#include "saltbed/descriptors.hpp"
-#include "saltbed/ensemble.hpp"
-#include "saltbed/error.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/parallel.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/support/parallel.hpp"
 
 namespace saltbed::cli {
 

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene.hpp"
+#include "saltbed/scene/scene.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::cli {
 

@@ -1,5 +1,5 @@
 // saltbed scene-docs: docs/scenes.md's key tables regenerated from the scene
-// schema (saltbed/scene_docs.hpp). Without --check it rewrites the file in
+// schema (saltbed/scene/scene_docs.hpp). Without --check it rewrites the file in
 // place; with --check it only reports whether the file is up to date.
 
 #include <fstream>
@@ -9,9 +9,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "saltbed/io/output_file.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/scene_docs.hpp"
+#include "saltbed/io/output_file.hpp"
+#include "saltbed/scene/scene_docs.hpp"
 
 namespace saltbed::cli {
 

@@ -12,11 +12,11 @@
 
 #include "bed_json.hpp"
 #include "commands.hpp"
-#include "saltbed/io/output_file.hpp"
-#include "saltbed/collision.hpp"
-#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/section.hpp"
+#include "saltbed/impulse/collision.hpp"
+#include "saltbed/io/output_file.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/section/section.hpp"
 
 namespace saltbed::cli {
 

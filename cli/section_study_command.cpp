@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "saltbed/io/output_file.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/section_study.hpp"
+#include "saltbed/io/output_file.hpp"
+#include "saltbed/studies/section_study.hpp"
 
 namespace saltbed::cli {
 

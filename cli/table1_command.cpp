@@ -11,7 +11,7 @@
 #include "bed_json.hpp"
 #include "commands.hpp"
 #include "saltbed/io/output_file.hpp"
-#include "saltbed/table1.hpp"
+#include "saltbed/studies/table1.hpp"
 
 namespace saltbed::cli {
 

@@ -3,57 +3,57 @@
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+add_subdirectory(support)
 # Header-only Boost.Math: TOMS 748 bracketing root finder for contact times.
 find_package(Boost 1.74 REQUIRED)
-# toml++ for scene files (src/scene_file.cpp); Debian ships it compiled
+# toml++ for scene files (src/scene/scene_file.cpp); Debian ships it compiled
 # (libtomlplusplus.so), its target adds TOML_HEADER_ONLY=0.
 find_package(tomlplusplus REQUIRED)
 find_path(SALTBED_RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED
           DOC "Random123 counter-based generators (Debian: librandom123-dev)")
 
 add_library(saltbed_core
+  src/bed/bed_generator.cpp
+  src/bed/bed_model.cpp
+  src/bed/bed_statistics.cpp
   src/bed/lattice_row.cpp
   src/bed/lee_hsu.cpp
   src/bed/level_bed.cpp
   src/bed/level_contact.cpp
   src/bed/loukertchenko.cpp
   src/bed/nino_garcia.cpp
+  src/bed/outline.cpp
   src/bed/sphere_bed.cpp
-  src/bed_generator.cpp
-  src/bed_model.cpp
-  src/clustered_mean.cpp
-  src/basset.cpp
-  src/bed_statistics.cpp
-  src/collision.cpp
-  src/contact.cpp
-  src/descriptors.cpp
-  src/drag_law.cpp
-  src/edit_distance.cpp
-  src/ensemble.cpp
-  src/flight_integrator.cpp
-  src/flight_model.cpp
-  src/flight_step.cpp
-  src/flow_profile.cpp
-  src/impact_description.cpp
-  src/impulse_law.cpp
-  src/number_text.cpp
-  src/outline.cpp
-  src/require.cpp
+  src/contact/contact.cpp
+  src/ensemble/clustered_mean.cpp
+  src/ensemble/ensemble.cpp
+  src/flight/flight_integrator.cpp
+  src/flight/flight_step.cpp
+  src/forces/basset.cpp
+  src/forces/drag_law.cpp
+  src/forces/flight_model.cpp
+  src/forces/flow_profile.cpp
+  src/forces/shields.cpp
+  src/impulse/collision.cpp
+  src/impulse/impact_description.cpp
+  src/impulse/impulse_law.cpp
   src/random_stream.cpp
-  src/saltation.cpp
-  src/scene_flight.cpp
-  src/scene_docs.cpp
-  src/scene_errors.cpp
-  src/scene_file.cpp
-  src/scene_rules.cpp
-  src/scene_schema.cpp
-  src/section.cpp
-  src/section_study.cpp
-  src/shields.cpp
-  src/table1.cpp
-  src/toml_text.cpp
-  src/trajectory_stepper.cpp
-  src/accuracy_study.cpp)
+  src/require.cpp
+  src/scene/descriptors.cpp
+  src/scene/edit_distance.cpp
+  src/scene/scene_docs.cpp
+  src/scene/scene_errors.cpp
+  src/scene/scene_file.cpp
+  src/scene/scene_flight.cpp
+  src/scene/scene_rules.cpp
+  src/scene/scene_schema.cpp
+  src/scene/toml_text.cpp
+  src/section/section.cpp
+  src/studies/accuracy_study.cpp
+  src/studies/section_study.cpp
+  src/studies/table1.cpp
+  src/trajectory/saltation.cpp
+  src/trajectory/trajectory_stepper.cpp)
 add_library(saltbed::core ALIAS saltbed_core)
 
 target_include_directories(saltbed_core
@@ -62,6 +62,7 @@ target_include_directories(saltbed_core
 target_link_libraries(saltbed_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE Boost::headers
+  PRIVATE saltbed::support
   PRIVATE tomlplusplus::tomlplusplus
   PRIVATE saltbed::compile_options)
 target_compile_features(saltbed_core PUBLIC cxx_std_20)

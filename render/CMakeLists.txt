@@ -28,4 +28,4 @@ add_library(saltbed::render ALIAS saltbed_render)
 target_include_directories(saltbed_render PUBLIC include)
 target_link_libraries(saltbed_render
   PUBLIC saltbed::core
-  PRIVATE PkgConfig::SALTBED_CAIRO saltbed::compile_options)
+  PRIVATE PkgConfig::SALTBED_CAIRO saltbed::support saltbed::compile_options)

@@ -29,7 +29,7 @@ add_executable(saltbed_tests
   test_section.cpp
   test_shields.cpp
   test_table1.cpp)
-target_link_libraries(saltbed_tests PRIVATE saltbed::core saltbed::compile_options
+target_link_libraries(saltbed_tests PRIVATE saltbed::core saltbed::support saltbed::compile_options
                       GTest::gtest GTest::gtest_main)
 # The schema tests parse the writer's TOML themselves.
 find_package(tomlplusplus REQUIRED)
@@ -40,7 +40,7 @@ gtest_discover_tests(saltbed_tests DISCOVERY_TIMEOUT 60)
 
 # The stability suite (assets/scenes/hard/), with floating-point traps on.
 add_executable(saltbed_stability_tests test_stability.cpp)
-target_link_libraries(saltbed_stability_tests PRIVATE saltbed::core saltbed::compile_options
+target_link_libraries(saltbed_stability_tests PRIVATE saltbed::core saltbed::support saltbed::compile_options
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(saltbed_stability_tests PRIVATE
   SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -94,7 +94,7 @@ endif()
 # in the real window under Xvfb too.
 if(SALTBED_BUILD_VIEWER)
   add_executable(saltbed_explorer_tests test_explorer_session.cpp test_explorer_script.cpp)
-  target_link_libraries(saltbed_explorer_tests PRIVATE saltbed::explorer saltbed::compile_options
+  target_link_libraries(saltbed_explorer_tests PRIVATE saltbed::explorer saltbed::support saltbed::compile_options
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(saltbed_explorer_tests PRIVATE
     SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -136,6 +136,11 @@ if(SALTBED_BUILD_VIEWER)
              -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_cli_test.cmake)
   endif()
 endif()
+
+# The engine's public headers include only core, each in its stage's folder.
+add_test(NAME core_header_layering COMMAND ${CMAKE_COMMAND}
+         -DCORE_INCLUDE=${PROJECT_SOURCE_DIR}/core/include
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/core_headers.cmake)
 
 # The seeded-output contract (tests/seeded/): the SHA-256 of every seeded
 # run's outputs at small sizes, kept in seeded_outputs.sha256. The target

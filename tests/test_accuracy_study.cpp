@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "saltbed/accuracy_study.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/studies/accuracy_study.hpp"
 
 namespace saltbed {
 namespace {

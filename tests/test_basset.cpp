@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "saltbed/basset.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/forces/basset.hpp"
 
 namespace saltbed {
 namespace {

@@ -10,9 +10,9 @@
 #include <limits>
 #include <vector>
 
-#include "saltbed/bed_generator.hpp"
+#include "saltbed/bed/bed_generator.hpp"
+#include "saltbed/bed/outline.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/outline.hpp"
 
 namespace saltbed {
 namespace {

@@ -11,17 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/bed_model.hpp"
+#include "saltbed/bed/bed_model.hpp"
+#include "saltbed/bed/lattice_row.hpp"
+#include "saltbed/bed/lee_hsu.hpp"
+#include "saltbed/bed/loukertchenko.hpp"
+#include "saltbed/bed/nino_garcia.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/lattice_row.hpp"
-#include "saltbed/lee_hsu.hpp"
-#include "saltbed/loukertchenko.hpp"
-#include "saltbed/nino_garcia.hpp"
-#include "saltbed/running_stats.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
-#include "saltbed/section.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
+#include "saltbed/section/section.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed {
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "saltbed/clustered_mean.hpp"
+#include "saltbed/ensemble/clustered_mean.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 #include "saltbed/random_stream.hpp"
-#include "saltbed/running_stats.hpp"
 
 namespace saltbed {
 namespace {

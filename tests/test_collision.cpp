@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "saltbed/collision.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/impulse/collision.hpp"
 
 namespace saltbed {
 namespace {

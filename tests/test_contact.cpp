@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "saltbed/contact.hpp"
-#include "saltbed/path.hpp"
+#include "saltbed/contact/contact.hpp"
+#include "saltbed/contact/path.hpp"
 
 namespace saltbed {
 namespace {

@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "saltbed/descriptors.hpp"
-#include "saltbed/section.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/section/section.hpp"
 
 namespace saltbed {
 namespace {
@@ -26,6 +26,24 @@ void expect_unique_names_and_values(const Table& table, std::size_t count) {
   EXPECT_EQ(values.size(), count);
   // Every value of the enumeration 0 .. count - 1 has its row.
   for (std::size_t k = 0; k < count; ++k) EXPECT_TRUE(values.count(static_cast<int>(k))) << k;
+}
+
+// Only Dormand-Prince is set by a tolerance; the studies and legends list the
+// fixed-step integrators first, each once.
+TEST(Descriptors, IntegratorsKnowWhetherTheyAreAdaptive) {
+  EXPECT_TRUE(is_adaptive(IntegratorKind::DormandPrince));
+  EXPECT_FALSE(is_adaptive(IntegratorKind::ExplicitEuler));
+  EXPECT_FALSE(is_adaptive(IntegratorKind::RungeKutta4));
+  EXPECT_FALSE(is_adaptive(IntegratorKind::ExponentialEuler));
+  EXPECT_FALSE(is_adaptive(static_cast<IntegratorKind>(99)));
+  const std::vector<IntegratorKind> order = integrators_fixed_step_first();
+  ASSERT_EQ(order.size(), kIntegratorDescriptors.size());
+  EXPECT_EQ(order.front(), IntegratorKind::ExplicitEuler);
+  EXPECT_EQ(order.back(), IntegratorKind::DormandPrince);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    EXPECT_LE(is_adaptive(order[k - 1]), is_adaptive(order[k])) << k;
+  }
+  EXPECT_EQ(std::set<IntegratorKind>(order.begin(), order.end()).size(), order.size());
 }
 
 TEST(Descriptors, EveryEnumerationHasOneRowPerValue) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "saltbed/drag_law.hpp"
 #include "saltbed/error.hpp"
+#include "saltbed/forces/drag_law.hpp"
 
 namespace saltbed {
 namespace {

@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "saltbed/ensemble.hpp"
+#include "saltbed/ensemble/ensemble.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
 
 namespace saltbed {
 namespace {

@@ -12,10 +12,10 @@
 #include "explorer/export.hpp"
 #include "explorer/scene_entries.hpp"
 #include "explorer/script.hpp"
-#include "saltbed/bed_model.hpp"
+#include "saltbed/bed/bed_model.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/number_text.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/support/number_text.hpp"
 
 namespace saltbed::explorer {
 namespace {

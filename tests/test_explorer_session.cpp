@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "explorer/session.hpp"
-#include "saltbed/bed_model.hpp"
+#include "saltbed/bed/bed_model.hpp"
+#include "saltbed/bed/lee_hsu.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/lee_hsu.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
-#include "saltbed/trajectory_stepper.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
+#include "saltbed/trajectory/trajectory_stepper.hpp"
 
 namespace saltbed::explorer {
 namespace {

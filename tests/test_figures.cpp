@@ -16,7 +16,7 @@
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/render/image_compare.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
 
 namespace saltbed::render {
 namespace {

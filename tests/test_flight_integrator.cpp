@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "saltbed/flight_integrator.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
+#include "saltbed/flight/flight_integrator.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
 
 namespace saltbed {
 namespace {

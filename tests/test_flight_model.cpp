@@ -7,11 +7,11 @@
 #include <limits>
 #include <numbers>
 
-#include "saltbed/drag_law.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/scene_flight.hpp"
-#include "saltbed/shields.hpp"
+#include "saltbed/forces/drag_law.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/forces/shields.hpp"
+#include "saltbed/scene/scene_flight.hpp"
 
 namespace saltbed {
 namespace {

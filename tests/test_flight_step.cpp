@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "saltbed/flight_step.hpp"
+#include "saltbed/flight/flight_step.hpp"
 
 namespace saltbed {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "saltbed/error.hpp"
-#include "saltbed/flow_profile.hpp"
-#include "saltbed/scene_flight.hpp"
+#include "saltbed/forces/flow_profile.hpp"
+#include "saltbed/scene/scene_flight.hpp"
 
 namespace saltbed {
 namespace {

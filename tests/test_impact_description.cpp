@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "saltbed/impact_description.hpp"
+#include "saltbed/impulse/impact_description.hpp"
 
 namespace saltbed {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "saltbed/error.hpp"
-#include "saltbed/impulse_law.hpp"
+#include "saltbed/impulse/impulse_law.hpp"
 #include "saltbed/random_stream.hpp"
 
 namespace saltbed {

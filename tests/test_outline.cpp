@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "saltbed/outline.hpp"
+#include "saltbed/bed/outline.hpp"
 
 namespace saltbed {
 namespace {

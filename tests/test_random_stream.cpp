@@ -5,8 +5,8 @@
 
 #include <cmath>
 
+#include "saltbed/ensemble/running_stats.hpp"
 #include "saltbed/random_stream.hpp"
-#include "saltbed/running_stats.hpp"
 
 namespace saltbed {
 namespace {

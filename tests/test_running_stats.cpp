@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "saltbed/running_stats.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 
 namespace saltbed {
 namespace {

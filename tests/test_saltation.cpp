@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "saltbed/error.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
-#include "saltbed/trajectory_stepper.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
+#include "saltbed/trajectory/saltation.hpp"
+#include "saltbed/trajectory/trajectory_stepper.hpp"
 
 namespace saltbed {
 namespace {

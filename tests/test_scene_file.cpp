@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "saltbed/error.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/section.hpp"
+#include "saltbed/scene/scene.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/section/section.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed {
 namespace {

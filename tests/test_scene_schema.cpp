@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/scene.hpp"
-#include "saltbed/scene_docs.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_schema.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/scene/scene.hpp"
+#include "saltbed/scene/scene_docs.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_schema.hpp"
 
 namespace saltbed {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "saltbed/error.hpp"
-#include "saltbed/section.hpp"
-#include "saltbed/section_study.hpp"
+#include "saltbed/section/section.hpp"
+#include "saltbed/studies/section_study.hpp"
 
 namespace saltbed {
 namespace {

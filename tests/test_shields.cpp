@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "saltbed/error.hpp"
-#include "saltbed/scene.hpp"
-#include "saltbed/shields.hpp"
+#include "saltbed/forces/shields.hpp"
+#include "saltbed/scene/scene.hpp"
 
 namespace saltbed {
 namespace {

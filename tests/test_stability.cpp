@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/bed_model.hpp"
-#include "saltbed/collision.hpp"
-#include "saltbed/parallel.hpp"
-#include "saltbed/path.hpp"
-#include "saltbed/running_stats.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_flight.hpp"
+#include "saltbed/bed/bed_model.hpp"
+#include "saltbed/contact/path.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
+#include "saltbed/impulse/collision.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_flight.hpp"
+#include "saltbed/support/parallel.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed {
 namespace {

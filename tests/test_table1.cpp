@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "saltbed/error.hpp"
-#include "saltbed/table1.hpp"
+#include "saltbed/studies/table1.hpp"
 
 namespace saltbed {
 namespace {

@@ -9,4 +9,5 @@ add_library(saltbed_io STATIC src/output_file.cpp src/run_rows.cpp)
 add_library(saltbed::io ALIAS saltbed_io)
 target_include_directories(saltbed_io PUBLIC include)
 target_link_libraries(saltbed_io PUBLIC saltbed::core nlohmann_json::nlohmann_json
+                      PRIVATE saltbed::support
                       PRIVATE saltbed::compile_options)

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "saltbed/error.hpp"
-#include "saltbed/number_text.hpp"
+#include "saltbed/support/number_text.hpp"
 
 namespace saltbed {
 

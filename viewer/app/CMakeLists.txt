@@ -9,4 +9,4 @@ add_library(saltbed::viewer_app ALIAS saltbed_viewer_app)
 target_include_directories(saltbed_viewer_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(saltbed_viewer_app
   PUBLIC saltbed::explorer saltbed::viewer_gl
-  PRIVATE saltbed::compile_options)
+  PRIVATE saltbed::support saltbed::compile_options)

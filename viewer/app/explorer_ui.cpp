@@ -16,11 +16,11 @@
 #include "explorer/view_drawing.hpp"
 #include "gl/imgui_canvas.hpp"
 #include "saltbed/angles.hpp"
-#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/impact_description.hpp"
-#include "saltbed/number_text.hpp"
+#include "saltbed/impulse/impact_description.hpp"
 #include "saltbed/render/diameter_transform.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/support/number_text.hpp"
 
 namespace saltbed::viewer {
 
@@ -590,7 +590,7 @@ void ExplorerUi::numerics_panel(ExplorerState& state) {
                    static_cast<int>(integrators.size()))) {
     edit(state, "numerics.integrator", std::string("\"") + integrators[current] + "\"");
   }
-  const bool adaptive = n.integrator == IntegratorKind::DormandPrince;
+  const bool adaptive = is_adaptive(n.integrator);
   double value = adaptive ? n.tolerance : n.step;
   if (ImGui::InputDouble(adaptive ? "tolerance" : "step (s)", &value, 0.0, 0.0, "%.3g",
                          ImGuiInputTextFlags_EnterReturnsTrue)) {

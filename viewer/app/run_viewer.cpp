@@ -17,7 +17,7 @@
 #include "gl/window.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/render/png_image.hpp"
-#include "saltbed/scene_file.hpp"
+#include "saltbed/scene/scene_file.hpp"
 
 namespace saltbed::viewer {
 

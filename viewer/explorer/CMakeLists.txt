@@ -18,4 +18,4 @@ add_library(saltbed::explorer ALIAS saltbed_explorer)
 target_include_directories(saltbed_explorer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(saltbed_explorer
   PUBLIC saltbed::core saltbed::render
-  PRIVATE saltbed::io nlohmann_json::nlohmann_json saltbed::compile_options)
+  PRIVATE saltbed::io saltbed::support nlohmann_json::nlohmann_json saltbed::compile_options)

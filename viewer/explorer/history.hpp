@@ -13,9 +13,9 @@
 #include <optional>
 #include <vector>
 
-#include "saltbed/outline.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/bed/outline.hpp"
 #include "saltbed/sphere.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::explorer {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "saltbed/scene_schema.hpp"
+#include "saltbed/scene/scene_schema.hpp"
 
 namespace saltbed::explorer {
 

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "saltbed/bed_model.hpp"
-#include "saltbed/scene.hpp"
+#include "saltbed/bed/bed_model.hpp"
+#include "saltbed/scene/scene.hpp"
 
 namespace saltbed::explorer {
 

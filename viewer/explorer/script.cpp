@@ -10,7 +10,7 @@
 
 #include "explorer/export.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/number_text.hpp"
+#include "saltbed/support/number_text.hpp"
 
 namespace saltbed::explorer {
 

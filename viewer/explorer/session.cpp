@@ -5,10 +5,10 @@
 #include <cmath>
 #include <utility>
 
-#include "saltbed/descriptors.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/scene_file.hpp"
-#include "saltbed/scene_schema.hpp"
+#include "saltbed/scene/descriptors.hpp"
+#include "saltbed/scene/scene_file.hpp"
+#include "saltbed/scene/scene_schema.hpp"
 
 namespace saltbed::explorer {
 

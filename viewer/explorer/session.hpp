@@ -26,11 +26,11 @@
 #include <vector>
 
 #include "explorer/history.hpp"
-#include "saltbed/accuracy_study.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/scene.hpp"
-#include "saltbed/trajectory_stepper.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/scene/scene.hpp"
+#include "saltbed/studies/accuracy_study.hpp"
+#include "saltbed/trajectory/saltation.hpp"
+#include "saltbed/trajectory/trajectory_stepper.hpp"
 
 namespace saltbed::explorer {
 

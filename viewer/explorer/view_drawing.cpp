@@ -12,7 +12,7 @@
 
 #include "saltbed/angles.hpp"
 #include "saltbed/error.hpp"
-#include "saltbed/impact_description.hpp"
+#include "saltbed/impulse/impact_description.hpp"
 #include "saltbed/render/contact_frame.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/glyphs.hpp"

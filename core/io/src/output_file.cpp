@@ -1,6 +1,6 @@
 #include "saltbed/io/output_file.hpp"
 
-#include "saltbed/number_text.hpp"
+#include "saltbed/support/number_text.hpp"
 
 #include <unistd.h>
 #include <charconv>

@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
+#include "saltbed/ensemble/clustered_mean.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 #include "saltbed/io/output_file.hpp"
-#include "saltbed/angle_histogram.hpp"
-#include "saltbed/clustered_mean.hpp"
-#include "saltbed/running_stats.hpp"
+#include "saltbed/support/angle_histogram.hpp"
 
 namespace saltbed::io {
 

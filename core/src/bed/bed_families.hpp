@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "saltbed/bed_interaction.hpp"
+#include "saltbed/bed/bed_interaction.hpp"
 
 namespace saltbed::bed {
 

@@ -1,4 +1,4 @@
-#include "saltbed/lattice_row.hpp"
+#include "saltbed/bed/lattice_row.hpp"
 
 #include <cmath>
 

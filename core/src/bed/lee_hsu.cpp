@@ -1,9 +1,9 @@
-#include "saltbed/lee_hsu.hpp"
+#include "saltbed/bed/lee_hsu.hpp"
 
 #include <cmath>
 
 #include "bed_families.hpp"
-#include "saltbed/flight_model.hpp"
+#include "saltbed/forces/flight_model.hpp"
 
 namespace saltbed {
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "bed_families.hpp"
-#include "saltbed/level_contact.hpp"
+#include "saltbed/bed/level_contact.hpp"
 #include "saltbed/random_stream.hpp"
 
 namespace saltbed::bed {

@@ -1,9 +1,9 @@
-#include "saltbed/level_contact.hpp"
+#include "saltbed/bed/level_contact.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "saltbed/collision_angle.hpp"
+#include "saltbed/contact/collision_angle.hpp"
 
 namespace saltbed {
 

@@ -1,4 +1,4 @@
-#include "saltbed/loukertchenko.hpp"
+#include "saltbed/bed/loukertchenko.hpp"
 
 #include <algorithm>
 #include <cmath>

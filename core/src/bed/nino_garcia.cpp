@@ -1,4 +1,4 @@
-#include "saltbed/nino_garcia.hpp"
+#include "saltbed/bed/nino_garcia.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "bed_families.hpp"
-#include "saltbed/contact.hpp"
+#include "saltbed/contact/contact.hpp"
 #include "saltbed/error.hpp"
 
 namespace saltbed::bed {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/bed_generator.hpp"
+#include "saltbed/bed/bed_generator.hpp"
 #include "saltbed/render/figures.hpp"
 
 namespace saltbed::render {

@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "saltbed/angles.hpp"
-#include "saltbed/collision.hpp"
-#include "saltbed/path.hpp"
+#include "saltbed/contact/path.hpp"
+#include "saltbed/impulse/collision.hpp"
 #include "saltbed/render/contact_frame.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/render/glyphs.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::render {
 

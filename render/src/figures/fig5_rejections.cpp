@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/bed_generator.hpp"
-#include "saltbed/outline.hpp"
+#include "saltbed/bed/bed_generator.hpp"
+#include "saltbed/bed/outline.hpp"
 #include "saltbed/render/figures.hpp"
 
 namespace saltbed::render {

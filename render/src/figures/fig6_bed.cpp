@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "saltbed/bed_generator.hpp"
+#include "saltbed/bed/bed_generator.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/render/glyphs.hpp"

@@ -23,14 +23,14 @@
 #include <vector>
 
 #include "saltbed/angles.hpp"
-#include "saltbed/flight_model.hpp"
-#include "saltbed/impact_description.hpp"
-#include "saltbed/impulse_law.hpp"
+#include "saltbed/forces/flight_model.hpp"
+#include "saltbed/impulse/impact_description.hpp"
+#include "saltbed/impulse/impulse_law.hpp"
 #include "saltbed/render/contact_frame.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/render/glyphs.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::render {
 

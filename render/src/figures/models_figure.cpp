@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "saltbed/angles.hpp"
-#include "saltbed/angle_histogram.hpp"
-#include "saltbed/clustered_mean.hpp"
-#include "saltbed/ensemble.hpp"
+#include "saltbed/ensemble/clustered_mean.hpp"
+#include "saltbed/ensemble/ensemble.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
-#include "saltbed/running_stats.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/support/angle_histogram.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::render {
 
@@ -45,13 +45,11 @@ class ModelCollector final : public SaltationObserver {
 };
 
 // One colour per model, the paper's in ink (Okabe & Ito hues).
+// A model's colour: the series colour of its place in the models' table.
 Color model_color(BedModel model) {
-  switch (model) {
-    case BedModel::Kharlamov: return palette::kInk;
-    case BedModel::SekineKikkawa: return palette::kPath;
-    case BedModel::NinoGarcia: return palette::kGrain;
-    case BedModel::Loukertchenko: return palette::kSection;
-    case BedModel::LeeHsu: return palette::kContact;
+  const BedModel* models = all_bed_models();
+  for (std::size_t k = 0; k < kBedModelCount; ++k) {
+    if (models[k] == model) return palette::series(k);
   }
   return palette::kBed;
 }

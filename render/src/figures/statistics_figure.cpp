@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "saltbed/angles.hpp"
-#include "saltbed/ensemble.hpp"
-#include "saltbed/flight_model.hpp"
+#include "saltbed/ensemble/ensemble.hpp"
+#include "saltbed/ensemble/running_stats.hpp"
+#include "saltbed/forces/flight_model.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
-#include "saltbed/running_stats.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::render {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "saltbed/render/figures.hpp"
-#include "saltbed/table1.hpp"
+#include "saltbed/studies/table1.hpp"
 
 namespace saltbed::render {
 

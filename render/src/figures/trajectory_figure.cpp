@@ -23,12 +23,12 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/flight_model.hpp"
+#include "saltbed/forces/flight_model.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/render/figures.hpp"
 #include "saltbed/render/glyphs.hpp"
-#include "saltbed/saltation.hpp"
-#include "saltbed/section.hpp"
+#include "saltbed/section/section.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::render {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/descriptors.hpp"
 #include "saltbed/render/figures.hpp"
+#include "saltbed/scene/descriptors.hpp"
 
 namespace saltbed::render {
 
@@ -22,19 +22,17 @@ namespace {
 // Errors below this (D) are drawn at it: a log axis has no zero.
 constexpr double kErrorFloor = 1e-14;
 
+// An integrator's colour: the series colour of its row in the table.
 Color integrator_color(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::ExplicitEuler: return palette::kGrain;
-    case IntegratorKind::RungeKutta4: return palette::kPath;
-    case IntegratorKind::DormandPrince: return palette::kSection;
-    case IntegratorKind::ExponentialEuler: return palette::kContact;
+  for (std::size_t k = 0; k < kIntegratorDescriptors.size(); ++k) {
+    if (kIntegratorDescriptors[k].value == kind) return palette::series(k);
   }
   return palette::kInk;
 }
 
 // The legend's name of an integrator: its descriptor's label.
 std::string integrator_title(IntegratorKind kind) {
-  const Descriptor<IntegratorKind>* row = find_descriptor(kIntegratorDescriptors, kind);
+  const IntegratorDescriptor* row = find_descriptor(kIntegratorDescriptors, kind);
   return row != nullptr ? std::string(row->label) : std::string();
 }
 
@@ -102,8 +100,7 @@ void draw_work_precision(Canvas& canvas, const AccuracyStudy& study, std::string
   panel(canvas, {whole.x0, whole.y0, whole.x0 + w, whole.y1}, study, true, y_lo, y_hi);
   panel(canvas, {whole.x1 - w, whole.y0, whole.x1, whole.y1}, study, false, y_lo, y_hi);
   std::vector<LegendEntry> entries;
-  for (IntegratorKind kind : {IntegratorKind::ExplicitEuler, IntegratorKind::RungeKutta4,
-                              IntegratorKind::ExponentialEuler, IntegratorKind::DormandPrince}) {
+  for (IntegratorKind kind : integrators_fixed_step_first()) {
     // Only the integrators the study swept (--integrator picks one).
     const bool studied = std::any_of(study.rows.begin(), study.rows.end(), [kind](const auto& r) {
       return r.setting.integrator == kind;

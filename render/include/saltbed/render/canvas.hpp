@@ -9,6 +9,7 @@
 // here (the pattern of Box2D's b2DebugDraw and of MuJoCo's split between
 // building a scene and rendering it).
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,13 @@ inline constexpr Color kSection{0.00, 0.62, 0.45};    // bluish green
 inline constexpr Color kHighlight{0.90, 0.62, 0.00};  // orange
 inline constexpr Color kModel{0.35, 0.70, 0.90};      // sky blue
 inline constexpr Color kGrid{0.90, 0.90, 0.90};
+
+// The colours of a figure's series (models, integrators) in table order:
+// ink, then the colour-blind-safe hues above; past the seventh they repeat.
+inline constexpr Color kSeries[] = {kInk, kPath, kGrain, kSection, kContact, kHighlight, kModel};
+inline constexpr Color series(std::size_t k) {
+  return kSeries[k % (sizeof kSeries / sizeof kSeries[0])];
+}
 }  // namespace palette
 
 struct Point {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "saltbed/impulse_law.hpp"
+#include "saltbed/impulse/impulse_law.hpp"
 #include "saltbed/render/canvas.hpp"
 #include "saltbed/render/diameter_transform.hpp"
 #include "saltbed/sphere.hpp"

@@ -10,11 +10,11 @@
 #include <string_view>
 #include <vector>
 
-#include "saltbed/accuracy_study.hpp"
-#include "saltbed/bed_model.hpp"
+#include "saltbed/bed/bed_model.hpp"
 #include "saltbed/render/cairo_canvas.hpp"
 #include "saltbed/render/canvas.hpp"
-#include "saltbed/scene.hpp"
+#include "saltbed/scene/scene.hpp"
+#include "saltbed/studies/accuracy_study.hpp"
 
 namespace saltbed::render {
 

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "saltbed/bed_statistics.hpp"
-#include "saltbed/saltation.hpp"
+#include "saltbed/bed/bed_statistics.hpp"
+#include "saltbed/trajectory/saltation.hpp"
 
 namespace saltbed::io {
 

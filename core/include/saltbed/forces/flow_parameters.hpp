@@ -1,0 +1,55 @@
+#pragma once
+// The fluid, the grain and the mean flow of a scene (SI units, the paper's
+// frame: x downstream, y up from the mean level of bed centroids). The
+// flow profile (flow_profile.hpp) and the flight model read them.
+
+#include <optional>
+
+namespace saltbed {
+
+struct FluidParameters {
+  double density = 1000.0;              // rho (kg/m^3), > 0: water
+  double kinematic_viscosity = 1.0e-6;  // nu (m^2/s), > 0: water at 20 C
+};
+
+struct ParticleParameters {
+  double diameter = 0.5e-3;  // D (m), > 0
+  double density = 2650.0;   // rho_s (kg/m^3), > rho: quartz
+};
+
+// Critical Shields parameter as a function of the dimensionless grain size
+// D* = D ((s - 1) g / nu^2)^(1/3), used to turn a transport stage into u*.
+enum class ShieldsCurve {
+  VanRijn,             // van Rijn (1984), piecewise power laws
+  SoulsbyWhitehouse,   // Soulsby & Whitehouse (1997)
+  Brownlie,            // Brownlie (1981), in the particle Reynolds number
+};
+
+// Branch of the law of the wall for the mean flow velocity.
+enum class WallLaw {
+  Automatic,     // from k_s+ = u* k_s / nu: smooth < 5, transitional 5 to 70, rough > 70
+  Smooth,        // u/u* = 2.5 ln(z u*/nu) + 5.5 (z+ > 11.6), z+ below
+  Transitional,  // roughness function between the smooth and rough laws
+  Rough,         // u/u* = (1/kappa) ln(30 z / k_s)
+};
+
+struct FlowParameters {
+  // u* (m/s), > 0: the shear velocity. A scene gives it, or a transport
+  // stage from which it is computed (resolve_shear_velocity()).
+  double shear_velocity = 0.0;
+  // T = (u*^2 - u*c^2) / u*c^2, >= 0, an alternative to shear_velocity.
+  std::optional<double> transport_stage;
+  ShieldsCurve shields_curve = ShieldsCurve::VanRijn;
+  WallLaw wall_law = WallLaw::Automatic;
+  // k_s (m), > 0: equivalent roughness height; the bed's mean diameter when
+  // not given (0 here means "not given").
+  double roughness_height = 0.0;
+  // y_0 (m): elevation (paper frame) of the zero plane of the log law, the
+  // origin of z = y - y_0. It sits a fraction of a diameter below the sphere
+  // crests; below it (and where the law gives u < 0) the fluid is at rest.
+  double zero_plane = 0.25e-3;
+  double von_karman = 0.4;   // kappa, in (0, 1)
+  double bed_slope = 0.0;    // channel slope angle theta (rad), in [0, pi/4)
+};
+
+}  // namespace saltbed

@@ -1,0 +1,252 @@
+#include "saltbed/flight/flight_integrator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "saltbed/error.hpp"
+
+namespace saltbed {
+
+namespace {
+
+// The state as one vector: x, y, u, v, omega.
+using Vector5 = Eigen::Matrix<double, 5, 1>;
+
+Vector5 pack(const FlightState& s) {
+  Vector5 y;
+  y << s.position, s.velocity, s.omega;
+  return y;
+}
+
+FlightState unpack(const Vector5& y) {
+  FlightState s;
+  s.position = y.head<2>();
+  s.velocity = y.segment<2>(2);
+  s.omega = y(4);
+  return s;
+}
+
+Vector5 pack(const FlightRate& r) {
+  Vector5 y;
+  y << r.velocity, r.acceleration, r.spin_rate;
+  return y;
+}
+
+FlightStep make_step(double t0, double t1, const FlightState& s0, const FlightRate& r0,
+                     const FlightState& s1, const FlightRate& r1) {
+  return {t0, t1, s0, s1, r0, r1};
+}
+
+// Explicit Euler: the paper's "iterative scheme", first order.
+class ExplicitEuler final : public FlightIntegrator {
+ public:
+  ExplicitEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<ExplicitEuler>(*this);
+  }
+  double next_step() const override { return dt_; }
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+                     const BassetHistory* history) override {
+    const double h = std::min(dt_, max_dt);
+    const FlightState s1 = unpack(pack(s) + h * pack(r));
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+  }
+
+ private:
+  const FlightModel& model_;
+  double dt_;
+};
+
+// Classical fourth-order Runge-Kutta, fixed step.
+class RungeKutta4 final : public FlightIntegrator {
+ public:
+  RungeKutta4(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<RungeKutta4>(*this);
+  }
+  double next_step() const override { return dt_; }
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+                     const BassetHistory* history) override {
+    const double h = std::min(dt_, max_dt);
+    const Vector5 y = pack(s);
+    const Vector5 k1 = pack(r);
+    const Vector5 k2 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k1), history));
+    const Vector5 k3 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k2), history));
+    const Vector5 k4 = pack(model_.rate(t + h, unpack(y + h * k3), history));
+    const FlightState s1 = unpack(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+  }
+
+ private:
+  const FlightModel& model_;
+  double dt_;
+};
+
+// Exponential (Euler) integrator: the drag acceleration, linearised as
+// (u_f - u) / tau_p, is integrated exactly over the step and the rest of
+// the acceleration is held constant (ETD1; Cox & Matthews 2002). Stable for
+// any step, so a 50 um grain (tau_p about 0.4 ms) can take 1 ms steps.
+class ExponentialEuler final : public FlightIntegrator {
+ public:
+  ExponentialEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<ExponentialEuler>(*this);
+  }
+  double next_step() const override { return dt_; }
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+                     const BassetHistory* history) override {
+    const double h = std::min(dt_, max_dt);
+    const double tau = model_.response_time(s);
+    const Eigen::Vector2d u_f = model_.fluid_velocity(s.position);
+    FlightState s1 = s;
+    if (!std::isfinite(tau) || h < kLinearLimit * tau) {
+      // No drag, or a step so short that the exponential is linear.
+      s1.position = s.position + h * s.velocity + 0.5 * h * h * r.acceleration;
+      s1.velocity = s.velocity + h * r.acceleration;
+    } else {
+      // u' = (u_target - u) / tau with u_target = u_f + a_other tau, where
+      // a_other is what the drag linearisation does not cover.
+      const Eigen::Vector2d a_other = r.acceleration - (u_f - s.velocity) / tau;
+      const Eigen::Vector2d target = u_f + a_other * tau;
+      const double decay = std::exp(-h / tau);
+      const double relax = -std::expm1(-h / tau);  // 1 - e^{-h/tau}, exact for small h/tau
+      s1.velocity = target + (s.velocity - target) * decay;
+      s1.position = s.position + target * h + (s.velocity - target) * tau * relax;
+    }
+    s1.omega = s.omega + h * r.spin_rate;
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+  }
+
+ private:
+  // Below this h / tau_p the exponential step is replaced by its Taylor
+  // limit, where 1 - e^{-h/tau} would lose digits to cancellation.
+  static constexpr double kLinearLimit = 1e-8;
+  const FlightModel& model_;
+  double dt_;
+};
+
+// Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer, Norsett & Wanner,
+// Solving ODEs I, II.5), adaptive, first-same-as-last.
+class DormandPrince final : public FlightIntegrator {
+ public:
+  DormandPrince(const FlightModel& model, double tolerance, double length_scale,
+                double velocity_scale)
+      : model_(model), tolerance_(tolerance) {
+    scale_ << length_scale, length_scale, velocity_scale, velocity_scale,
+        velocity_scale / length_scale;
+    initial_step_ = kInitialStepFraction * length_scale / velocity_scale;
+    h_ = initial_step_;
+  }
+
+  void restart() override { h_ = initial_step_; }
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<DormandPrince>(*this);
+  }
+  double next_step() const override { return h_; }
+
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+                     const BassetHistory* history) override {
+    static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+    static constexpr double a21 = 1.0 / 5;
+    static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+    static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+    static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                            a54 = -212.0 / 729;
+    static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+                            a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+    static constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192,
+                            b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+    // Error coefficients: b - b* (fifth minus fourth order).
+    static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                            e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+    const Vector5 y = pack(s);
+    const Vector5 k1 = pack(r);
+    for (unsigned attempt = 0; attempt < kMaxRejections; ++attempt) {
+      const double h = std::min(h_, max_dt);
+      const Vector5 k2 = pack(model_.rate(t + c2 * h, unpack(y + h * a21 * k1), history));
+      const Vector5 k3 =
+          pack(model_.rate(t + c3 * h, unpack(y + h * (a31 * k1 + a32 * k2)), history));
+      const Vector5 k4 = pack(
+          model_.rate(t + c4 * h, unpack(y + h * (a41 * k1 + a42 * k2 + a43 * k3)), history));
+      const Vector5 k5 = pack(model_.rate(
+          t + c5 * h, unpack(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4)), history));
+      const Vector5 k6 = pack(model_.rate(
+          t + h, unpack(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5)),
+          history));
+      const Vector5 y1 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+      const FlightState s1 = unpack(y1);
+      const FlightRate r1 = model_.rate(t + h, s1, history);
+      const Vector5 k7 = pack(r1);
+      const Vector5 error = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+      // Absolute tolerance on the state in units of D, u* and u*/D, and
+      // relative on velocity: error norm <= 1 accepts the step.
+      Vector5 allowed = tolerance_ * scale_;
+      allowed.segment<2>(2) += tolerance_ * y1.segment<2>(2).cwiseAbs();
+      const double norm = std::sqrt((error.cwiseQuotient(allowed)).squaredNorm() / 5.0);
+      if (!std::isfinite(norm)) {
+        throw LimitError("Dormand-Prince: the error estimate is not finite at t = " +
+                         std::to_string(t) + " s (step " + std::to_string(h) + " s)");
+      }
+      // Step-size control with safety factor and bounded change (Hairer
+      // et al. II.4).
+      const double factor =
+          norm > 0.0 ? std::clamp(kSafety * std::pow(norm, -0.2), kMinShrink, kMaxGrowth)
+                     : kMaxGrowth;
+      if (norm <= 1.0) {
+        // A step cut short by max_dt does not teach the controller.
+        if (h == h_ || factor < 1.0) h_ = h * factor;
+        return make_step(t, t + h, s, r, s1, r1);
+      }
+      ++rejected_;
+      h_ = h * std::min(1.0, factor);
+      if (h_ < kMinStepFraction * initial_step_) break;
+    }
+    throw LimitError("Dormand-Prince: the step shrank below " +
+                     std::to_string(kMinStepFraction * initial_step_) +
+                     " s or was rejected " + std::to_string(kMaxRejections) +
+                     " times in a row at t = " + std::to_string(t) +
+                     " s; tolerance " + std::to_string(tolerance_) + " cannot be met");
+  }
+
+ private:
+  // First step, as a fraction of the time scale D / u*; the controller
+  // adapts within a few steps.
+  static constexpr double kInitialStepFraction = 0.01;
+  static constexpr double kSafety = 0.9;
+  static constexpr double kMinShrink = 0.2;
+  static constexpr double kMaxGrowth = 5.0;
+  // Bounds: rejections in a row, and the smallest step relative to the
+  // initial one, before the tolerance is declared impossible to meet.
+  static constexpr unsigned kMaxRejections = 60;
+  static constexpr double kMinStepFraction = 1e-12;
+
+  const FlightModel& model_;
+  double tolerance_;
+  Vector5 scale_;
+  double initial_step_;
+  double h_;
+};
+
+}  // namespace
+
+std::unique_ptr<FlightIntegrator> make_integrator(const NumericsParameters& numerics,
+                                                  const FlightModel& model, double length_scale,
+                                                  double velocity_scale) {
+  switch (numerics.integrator) {
+    case IntegratorKind::ExplicitEuler:
+      return std::make_unique<ExplicitEuler>(model, numerics.step);
+    case IntegratorKind::RungeKutta4:
+      return std::make_unique<RungeKutta4>(model, numerics.step);
+    case IntegratorKind::ExponentialEuler:
+      return std::make_unique<ExponentialEuler>(model, numerics.step);
+    case IntegratorKind::DormandPrince:
+      return std::make_unique<DormandPrince>(model, numerics.tolerance, length_scale,
+                                             velocity_scale);
+  }
+  throw InputError("unknown integrator");
+}
+
+}  // namespace saltbed

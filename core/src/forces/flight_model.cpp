@@ -1,0 +1,243 @@
+#include "saltbed/forces/flight_model.hpp"
+
+#include <array>
+#include <boost/math/tools/roots.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <system_error>
+
+#include "saltbed/error.hpp"
+#include "saltbed/forces/drag_law.hpp"
+#include "saltbed/require.hpp"
+#include "saltbed/support/number_text.hpp"
+
+namespace saltbed {
+
+namespace {
+
+void require_positive(double value, const char* what) {
+  saltbed::require_positive(value, std::string("flight model: ") + what);
+}
+
+void require_non_negative(double value, const char* what) {
+  saltbed::require_non_negative(value, std::string("flight model: ") + what);
+}
+
+// Largest bed slope the model accepts (rad), as scene.hpp states: pi/4.
+constexpr double kMaxSlope = std::numbers::pi / 4.0;
+
+// Rotational drag fit above kRotationSwitch, in Re_w = |omega_r| a^2/nu
+// (Dennis, Singh & Ingham 1980 via Crowe, Sommerfeld & Tsuji 1998, rewritten
+// from Re_r = 4 Re_w): C_w = kRotationRootCoefficient / sqrt(Re_w) +
+// kRotationLinearCoefficient / Re_w.
+constexpr double kRotationRootCoefficient = 6.45;    // 12.9 / sqrt(4)
+constexpr double kRotationLinearCoefficient = 32.1;  // 128.4 / 4
+
+// TOMS 748 for the settling velocity: iterations allowed and bits of the
+// answer (48 bits: relative 4e-15, far below any use).
+constexpr std::uintmax_t kSettlingIterations = 200;
+constexpr int kSettlingBits = 48;
+
+const FlightParameters& validated(const FlightParameters& p) {
+  require_positive(p.fluid.density, "fluid density (kg/m^3)");
+  require_positive(p.fluid.kinematic_viscosity, "kinematic viscosity (m^2/s)");
+  require_positive(p.grain.diameter, "particle diameter (m)");
+  require_positive(p.grain.density, "particle density (kg/m^3)");
+  if (!(p.grain.density > p.fluid.density)) {
+    throw InputError("flight model: particle density " + shortest_text(p.grain.density) +
+                     " kg/m^3 must exceed the fluid density " + shortest_text(p.fluid.density) +
+                     " kg/m^3");
+  }
+  require_positive(p.forces.gravity, "gravity (m/s^2)");
+  const double slope = p.bed_slope;
+  if (!(slope >= 0.0 && slope < kMaxSlope)) {
+    throw InputError("flight model: bed slope must be in [0, pi/4) rad, got " +
+                     shortest_text(slope));
+  }
+  require_non_negative(p.forces.lift_coefficient, "lift coefficient C_L");
+  require_non_negative(p.forces.added_mass_coefficient, "added-mass coefficient C_M");
+  switch (p.forces.drag_law) {
+    case DragLaw::Yen:
+    case DragLaw::SchillerNaumann:
+    case DragLaw::CliftGauvin:
+      break;
+    default:
+      throw InputError("flight model: unknown drag law");
+  }
+  // The drag and the profile must see one fluid: Re and z+ share nu.
+  if (p.flow.kinematic_viscosity != p.fluid.kinematic_viscosity) {
+    throw InputError("flight model: the flow's kinematic viscosity " +
+                     shortest_text(p.flow.kinematic_viscosity) + " m^2/s must be the fluid's " +
+                     shortest_text(p.fluid.kinematic_viscosity) + " m^2/s");
+  }
+  return p;
+}
+
+}  // namespace
+
+FlightModel::FlightModel(const FlightParameters& parameters)
+    : effects_(validated(parameters).effects),
+      flow_(parameters.flow),
+      drag_law_(parameters.forces.drag_law),
+      diameter_(parameters.grain.diameter),
+      radius_(0.5 * parameters.grain.diameter),
+      rho_(parameters.fluid.density),
+      nu_(parameters.fluid.kinematic_viscosity) {
+  const double pi = std::numbers::pi;
+  const double d = diameter_;
+  const double a = radius_;
+  const double mu = rho_ * nu_;
+  const double volume = pi * d * d * d / 6.0;
+  const double rho_s = parameters.grain.density;
+  mass_ = rho_s * volume;
+  added_mass_coefficient_ = parameters.forces.added_mass_coefficient;
+  const double c_m = effects_.added_mass ? added_mass_coefficient_ : 0.0;
+  effective_mass_ = (rho_s + c_m * rho_) * volume;
+  inertia_ = 0.4 * mass_ * a * a;
+  const double theta = parameters.bed_slope;
+  const double g = parameters.forces.gravity;
+  gravity_acceleration_ = ((rho_s - rho_) * volume * g / effective_mass_) *
+                          Eigen::Vector2d(std::sin(theta), -std::cos(theta));
+  inv_nu_d_ = d / nu_;
+  drag_rate_ = 3.0 * pi * mu * d / effective_mass_;
+  lift_rate_ =
+      0.5 * rho_ * parameters.forces.lift_coefficient * (pi * d * d / 4.0) / effective_mass_;
+  added_rate_ = added_mass_coefficient_ * rho_ * volume / effective_mass_;
+  magnus_rate_ = pi * a * a * a * rho_ / effective_mass_;
+  basset_rate_ = 1.0 / effective_mass_;
+  stokes_torque_ = 8.0 * pi * mu * a * a * a / inertia_;
+  inertial_torque_ = 0.5 * rho_ * std::pow(a, 5) / inertia_;
+  a2_over_nu_ = a * a / nu_;
+  stokes_time_ = 1.0 / drag_rate_;
+  need_center_ = effects_.drag || effects_.magnus || effects_.basset;
+  need_shear_ = effects_.added_mass || effects_.magnus || effects_.rotation;
+
+  // Settling: W(w) = submerged weight - Stokes drag * (C_D Re/24)(Re(w)).
+  // C_D Re/24 >= 1 for all three laws, so the root lies in (0, w_Stokes].
+  const double weight = (rho_s - rho_) * volume * g;
+  const double stokes_drag = 3.0 * pi * mu * d;  // N s/m
+  const double w_stokes = weight / stokes_drag;
+  const auto balance = [&](double w) { return weight - stokes_drag * drag_factor(w) * w; };
+  const double f_hi = balance(w_stokes);
+  if (f_hi >= 0.0) {
+    settling_velocity_ = w_stokes;  // C_D Re/24 = 1 at the Stokes speed (Re -> 0)
+  } else {
+    std::uintmax_t iterations = kSettlingIterations;
+    const auto [lo, hi] = boost::math::tools::toms748_solve(
+        balance, 0.0, w_stokes, weight, f_hi,
+        boost::math::tools::eps_tolerance<double>(kSettlingBits), iterations);
+    if (iterations >= kSettlingIterations) {
+      throw LimitError("flight model: settling velocity not found in " +
+                       std::to_string(kSettlingIterations) + " TOMS 748 iterations");
+    }
+    settling_velocity_ = 0.5 * (lo + hi);
+  }
+}
+
+double FlightModel::drag_factor(double relative_speed) const {
+  return drag_coefficient_times_reynolds(drag_law_, relative_speed * inv_nu_d_) * (1.0 / 24.0);
+}
+
+FlightRate FlightModel::rate(double t, const FlightState& s, const BassetHistory* history) const {
+  ++evaluations_;
+  FlightRate r;
+  r.velocity = s.velocity;
+  Eigen::Vector2d acc = gravity_acceleration_;
+  const double y = s.position.y();
+  const double up = s.velocity.x();
+  const double vp = s.velocity.y();
+  FlowSample center;
+  if (need_center_ || need_shear_) center = flow_.sample(y);
+  const Eigen::Vector2d u_r(center.velocity - up, -vp);
+  if (effects_.drag) acc += (drag_rate_ * drag_factor(u_r.norm())) * u_r;
+  if (effects_.lift) {
+    const double top = flow_.velocity(y + radius_);
+    const double bottom = flow_.velocity(y - radius_);
+    acc.y() += lift_rate_ * (top - bottom) * (top + bottom - 2.0 * up);
+  }
+  if (effects_.added_mass) acc.x() += added_rate_ * vp * center.shear;
+  if (effects_.magnus || effects_.rotation) {
+    const double omega_r = s.omega + 0.5 * center.shear;
+    if (effects_.magnus) acc += (magnus_rate_ * omega_r) * Eigen::Vector2d(u_r.y(), -u_r.x());
+    if (effects_.rotation) {
+      const double re_w = std::abs(omega_r) * a2_over_nu_;
+      if (re_w <= kRotationSwitch) {
+        r.spin_rate = -stokes_torque_ * omega_r;
+      } else {
+        const double c_w =
+            kRotationRootCoefficient / std::sqrt(re_w) + kRotationLinearCoefficient / re_w;
+        r.spin_rate = -inertial_torque_ * c_w * std::abs(omega_r) * omega_r;
+      }
+    }
+  }
+  if (effects_.basset && history != nullptr) acc += basset_rate_ * history->force(t, u_r);
+  r.acceleration = acc;
+  return r;
+}
+
+double FlightModel::response_time(const FlightState& s) const {
+  if (!effects_.drag) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d u_r = fluid_velocity(s.position) - s.velocity;
+  return 1.0 / (drag_rate_ * drag_factor(u_r.norm()));
+}
+
+Eigen::Vector2d FlightModel::fluid_velocity(const Eigen::Vector2d& position) const {
+  return {flow_.velocity(position.y()), 0.0};
+}
+
+std::unique_ptr<BassetHistory> FlightModel::make_basset_history() const {
+  if (!effects_.basset) return nullptr;
+  BassetOptions options;
+  options.window = stokes_time_;
+  return std::make_unique<BassetHistory>(diameter_, rho_, nu_, options);
+}
+
+Eigen::Vector2d FlightModel::submerged_weight() const {
+  return effective_mass_ * gravity_acceleration_;
+}
+
+Eigen::Vector2d FlightModel::drag_force(const FlightState& s) const {
+  const Eigen::Vector2d u_r = fluid_velocity(s.position) - s.velocity;
+  return (effective_mass_ * drag_rate_ * drag_factor(u_r.norm())) * u_r;
+}
+
+Eigen::Vector2d FlightModel::lift_force(const FlightState& s) const {
+  const double y = s.position.y();
+  const double top = flow_.velocity(y + radius_);
+  const double bottom = flow_.velocity(y - radius_);
+  // (1/2) rho C_L (pi D^2/4) (|u_r|^2_top - |u_r|^2_bottom), written out.
+  const Eigen::Vector2d rt(top - s.velocity.x(), -s.velocity.y());
+  const Eigen::Vector2d rb(bottom - s.velocity.x(), -s.velocity.y());
+  return {0.0, effective_mass_ * lift_rate_ * (rt.squaredNorm() - rb.squaredNorm())};
+}
+
+Eigen::Vector2d FlightModel::added_mass_force(const FlightState& s) const {
+  const double volume = std::numbers::pi * diameter_ * diameter_ * diameter_ / 6.0;
+  return {added_mass_coefficient_ * rho_ * volume * s.velocity.y() * flow_.shear(s.position.y()),
+          0.0};
+}
+
+Eigen::Vector2d FlightModel::magnus_force(const FlightState& s) const {
+  const FlowSample c = flow_.sample(s.position.y());
+  const double omega_r = s.omega + 0.5 * c.shear;
+  const Eigen::Vector2d relative_grain(s.velocity.x() - c.velocity, s.velocity.y());  // u_p - u_f
+  const double a = radius_;
+  // omega z x w = omega (-w_y, w_x).
+  return std::numbers::pi * a * a * a * rho_ * omega_r *
+         Eigen::Vector2d(-relative_grain.y(), relative_grain.x());
+}
+
+double FlightModel::rotation_torque(const FlightState& s) const {
+  const double omega_r = s.omega + 0.5 * flow_.shear(s.position.y());
+  const double a = radius_;
+  const double re_w = std::abs(omega_r) * a * a / nu_;
+  if (re_w <= kRotationSwitch) return -8.0 * std::numbers::pi * rho_ * nu_ * a * a * a * omega_r;
+  const double c_w = kRotationRootCoefficient / std::sqrt(re_w) + kRotationLinearCoefficient / re_w;
+  return -0.5 * c_w * rho_ * std::pow(a, 5) * std::abs(omega_r) * omega_r;
+}
+
+}  // namespace saltbed

@@ -1,0 +1,118 @@
+#include "saltbed/forces/flow_profile.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <system_error>
+
+#include "saltbed/error.hpp"
+#include "saltbed/require.hpp"
+#include "saltbed/support/number_text.hpp"
+
+namespace saltbed {
+
+namespace {
+
+void require_positive(double value, const char* what) {
+  saltbed::require_positive(value, std::string("flow profile: ") + what);
+}
+
+// The ratio of the rough law's length scale to k_s: u/u* = (1/kappa) ln(30 z/k_s).
+constexpr double kRoughLengthRatio = 30.0;
+
+// Upper root z+ of z+ = (1/kappa) ln z+ + B: where the viscous sublayer
+// meets the log law. f(z) = z - ln(z)/kappa - B is convex with its minimum
+// at 1/kappa, where it is negative for every kappa in (0, 1) and B = 5.5
+// (x (1 - ln x) <= 1 < B), so the root above 1/kappa exists and bisection
+// finds it to the last bit (200 halvings bound the loop).
+double viscous_log_join(double kappa, double intercept) {
+  const auto f = [&](double z) { return z - std::log(z) / kappa - intercept; };
+  double lo = 1.0 / kappa;
+  double hi = 2.0 * lo + intercept;
+  while (f(hi) <= 0.0) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+double FlowProfile::roughness_function(double ks_plus, double von_karman) {
+  // C_s = exp(kappa B)/30: (1/kappa) ln z+ + B - (1/kappa) ln(C_s k_s+)
+  // = (1/kappa) ln(30 z/k_s), the rough law.
+  const double c_s = std::exp(von_karman * kSmoothWallIntercept) / kRoughLengthRatio;
+  if (ks_plus <= kSmoothRoughnessReynolds) return 0.0;
+  const double full = std::log(c_s * ks_plus) / von_karman;
+  if (ks_plus >= kRoughRoughnessReynolds) return full;
+  const double phase = 0.5 * std::numbers::pi * std::log(ks_plus / kSmoothRoughnessReynolds) /
+                       std::log(kRoughRoughnessReynolds / kSmoothRoughnessReynolds);
+  return full * std::sin(phase);
+}
+
+FlowProfile::FlowProfile(const FlowProfileParameters& parameters)
+    : FlowProfile(parameters.shear_velocity, parameters.roughness_height, parameters.zero_plane,
+                  parameters.von_karman, parameters.kinematic_viscosity, parameters.wall_law) {}
+
+FlowProfile::FlowProfile(double shear_velocity, double roughness_height, double zero_plane,
+                         double von_karman, double kinematic_viscosity, WallLaw law)
+    : u_star_(shear_velocity),
+      k_s_(roughness_height),
+      y0_(zero_plane),
+      kappa_(von_karman),
+      nu_(kinematic_viscosity) {
+  require_positive(u_star_, "shear velocity u* (m/s)");
+  require_positive(k_s_, "roughness height k_s (m) (or the bed's mean diameter)");
+  require_positive(nu_, "kinematic viscosity (m^2/s)");
+  if (!std::isfinite(y0_)) {
+    throw InputError("flow profile: zero plane y_0 (m) must be finite, got " + shortest_text(y0_));
+  }
+  if (!(kappa_ > 0.0 && kappa_ < 1.0)) {
+    throw InputError("flow profile: von Karman constant must be in (0, 1), got " +
+                     shortest_text(kappa_));
+  }
+  const double ks_plus = roughness_reynolds();
+  regime_ = law;
+  if (law == WallLaw::Automatic) {
+    regime_ = ks_plus < kSmoothRoughnessReynolds  ? WallLaw::Smooth
+              : ks_plus > kRoughRoughnessReynolds ? WallLaw::Rough
+                                                  : WallLaw::Transitional;
+  }
+  a_ = u_star_ / kappa_;
+  g_ = u_star_ * u_star_ / nu_;
+  const double viscous_length = nu_ / u_star_;  // m
+  switch (regime_) {
+    case WallLaw::Rough:
+      inv_z_r_ = kRoughLengthRatio / k_s_;
+      break;
+    case WallLaw::Smooth:
+      inv_z_r_ = std::exp(kappa_ * kSmoothWallIntercept) / viscous_length;
+      z_join_ = viscous_log_join(kappa_, kSmoothWallIntercept) * viscous_length;
+      break;
+    case WallLaw::Transitional:
+    case WallLaw::Automatic:
+      inv_z_r_ = std::exp(kappa_ * (kSmoothWallIntercept - roughness_function(ks_plus, kappa_))) /
+                 viscous_length;
+      min_join_ = true;
+      break;
+  }
+}
+
+FlowSample FlowProfile::sample(double y) const {
+  const double z = y - y0_;
+  if (!(z > 0.0)) return {};
+  if (z < z_join_) return {g_ * z, g_};
+  const double u_log = a_ * std::log(z * inv_z_r_);
+  if (min_join_) {
+    const double u_viscous = g_ * z;
+    if (u_viscous < u_log) return {u_viscous, g_};
+  }
+  if (!(u_log > 0.0)) return {};
+  return {u_log, a_ / z};
+}
+
+}  // namespace saltbed

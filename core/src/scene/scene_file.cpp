@@ -1,0 +1,273 @@
+// Scene files (scene_file.hpp): reading, writing and set_scene_value, all
+// driven by the scene schema (scene_schema.hpp), so that they cannot
+// disagree about what a scene file holds. The checks are in scene_rules.cpp,
+// the messages in scene_errors.cpp.
+
+#include "saltbed/scene/scene_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "saltbed/error.hpp"
+#include "saltbed/scene/scene_schema.hpp"
+#include "scene_errors.hpp"
+#include "scene_rules.hpp"
+#include "toml_text.hpp"
+
+namespace saltbed {
+namespace {
+
+// A region only where it means something: set_scene_value parses
+// "value = ..." and its line 1 would only confuse.
+const toml::source_region* region_of(const Where& where, const toml::node& node) {
+  return where.document != nullptr ? &node.source() : nullptr;
+}
+
+double read_real(const Where& where, std::string_view key, const toml::node& node) {
+  if (const auto* real = node.as_floating_point()) return real->get();
+  // Integers are numbers too: "density = 1000" means 1000.0 kg/m^3.
+  if (const auto* integer = node.as_integer()) return static_cast<double>(integer->get());
+  fail(where, key, "expected a number, got " + type_name(node), region_of(where, node));
+}
+
+const toml::value<std::string>& read_string(const Where& where, std::string_view key,
+                                            const toml::node& node) {
+  const auto* text = node.as_string();
+  if (text == nullptr) {
+    fail(where, key, "expected a string, got " + type_name(node), region_of(where, node));
+  }
+  return *text;
+}
+
+void read_choice(const SceneKey& key, const toml::node& node, Scene& scene, const Where& where) {
+  const std::string& name = read_string(where, key.path, node).get();
+  if (!key.set_choice(scene, name)) {
+    fail(where, key.path,
+         "must be " + choice_list(key.choices, true) + ", got " + toml_string(name),
+         region_of(where, node));
+  }
+}
+
+void read_vector(const SceneKey& key, const toml::node& node, Scene& scene, const Where& where) {
+  const auto* array = node.as_array();
+  if (array == nullptr || array->size() != 2) {
+    fail(where, key.path,
+         "expected an array of two numbers [x, y], got " +
+             (array == nullptr ? type_name(node)
+                               : "an array of " + std::to_string(array->size())),
+         region_of(where, node));
+  }
+  Eigen::Vector2d& vector = key.vector(scene);
+  vector.x() = read_real(where, key.path, *array->get(0));
+  vector.y() = read_real(where, key.path, *array->get(1));
+}
+
+void read_value(const SceneKey& key, const toml::node& node, Scene& scene, const Where& where) {
+  const toml::source_region* region = region_of(where, node);
+  switch (key.type) {
+    case KeyType::Real: key.real(scene) = read_real(where, key.path, node); return;
+    case KeyType::OptionalReal: key.optional_real(scene) = read_real(where, key.path, node); return;
+    case KeyType::Count: {
+      const auto* integer = node.as_integer();
+      if (integer == nullptr) {
+        fail(where, key.path, "expected an integer, got " + type_name(node), region);
+      }
+      if (integer->get() < 0) {
+        fail(where, key.path, "must be an integer >= 0, got " + std::to_string(integer->get()),
+             region);
+      }
+      key.count(scene) = static_cast<std::uint64_t>(integer->get());
+      return;
+    }
+    case KeyType::Boolean: {
+      const auto* boolean = node.as_boolean();
+      if (boolean == nullptr) {
+        fail(where, key.path, "expected true or false, got " + type_name(node), region);
+      }
+      scene.effects.*key.effect = boolean->get();
+      return;
+    }
+    case KeyType::Text: key.text(scene) = read_string(where, key.path, node).get(); return;
+    case KeyType::Choice: read_choice(key, node, scene, where); return;
+    case KeyType::Vector2: read_vector(key, node, scene, where); return;
+  }
+}
+
+void read_table(const toml::table& table, const std::string& prefix, Scene& scene,
+                const Where& where, std::vector<std::string>& given) {
+  for (const auto& [name, node] : table) {
+    const std::string path = prefix.empty() ? std::string(name.str())
+                                            : prefix + "." + std::string(name.str());
+    if (is_scene_table(path)) {
+      if (!node.is_table()) {
+        fail(where, path, "expected a table [" + path + "], got " + type_name(node),
+             &name.source());
+      }
+      read_table(*node.as_table(), path, scene, where, given);
+    } else if (const SceneKey* key = find_scene_key(path)) {
+      read_value(*key, node, scene, where);
+      given.push_back(path);
+    } else {
+      fail_unknown(where, path, node.is_table(), &name.source());
+    }
+  }
+}
+
+// The text must give name, seed and (for saltation) the flow, once.
+void check_required_keys(const Scene& scene, const Where& where) {
+  for (const std::string_view required : {"name", "seed"}) {
+    if (!where.gave(required)) {
+      fail(where, required, "missing: a scene file must give name (a string) and seed (an integer)");
+    }
+  }
+  const bool by_shear = where.gave("flow.shear_velocity");
+  const bool by_stage = where.gave("flow.transport_stage");
+  if (by_shear && by_stage) {
+    fail(where, "flow.shear_velocity",
+         "given together with flow.transport_stage; give the flow once, by u* (m/s) or by the "
+         "transport stage");
+  }
+  if (!by_shear && !by_stage && scene.run.stage == RunStage::Saltation) {
+    fail(where, "flow.shear_velocity",
+         "missing: the file must give the flow by flow.shear_velocity (m/s) or "
+         "flow.transport_stage (dimensionless)");
+  }
+}
+
+// Each key's range first, so that a rule reads values that are in range.
+void validate_impl(const Scene& scene, const Where& where) {
+  check_name(scene, where);
+  check_key_ranges(scene, where);
+  check_flow_given(scene, where);
+  check_grain_sinks(scene, where);
+  check_bed_model(scene, where);
+  check_frictions(scene, where);
+  check_engine_structs(scene, where);
+  check_stage(scene, where);
+  check_start_above_reach(scene, where);
+}
+
+// The writer's line of one key: "key = value   # comment", or the comment
+// that stands for a key the scene does not give.
+void write_key(std::string& out, const SceneKey& key, const Scene& scene) {
+  const std::string leaf(key.leaf());
+  if (!key.is_given(scene)) {
+    if (!key.derived_from.empty()) {
+      out += "# " + leaf + ": computed from " + std::string(key.derived_from) + "\n";
+    } else if (!key.stand_in.empty()) {
+      out += "# " + leaf + ": not given, " + std::string(key.stand_in) + "\n";
+    }
+    return;
+  }
+  // Pads "key = value" so that the comments line up.
+  constexpr std::size_t kCommentColumn = 40;
+  const std::string assignment = leaf + " = " + key_value_text(key, scene);
+  out += assignment;
+  out += std::string(assignment.size() < kCommentColumn ? kCommentColumn - assignment.size() : 1,
+                     ' ');
+  out += "# " + key_comment(key) + "\n";
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::string& source_name) {
+  toml::table document;
+  try {
+    document = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    std::string message = source_name;
+    const toml::source_position begin = error.source().begin;
+    if (begin) {
+      message += ":" + std::to_string(begin.line) + ":" + std::to_string(begin.column);
+    }
+    message += ": TOML syntax error: ";
+    message += error.description();
+    throw InputError(message);
+  }
+
+  std::vector<std::string> given;
+  const Where where{source_name, &document, &given};
+  Scene scene;
+  read_table(document, "", scene, where, given);
+  check_required_keys(scene, where);
+  validate_impl(scene, where);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code code;
+  if (std::filesystem::is_directory(file, code)) {
+    throw InputError(name + ": is a directory, not a scene file");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(name + ": cannot open the scene file");
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError(name + ": cannot read the scene file");
+  return parse_scene(text, name);
+}
+
+void validate_scene(const Scene& scene, const std::string& source_name) {
+  validate_impl(scene, Where{source_name});
+}
+
+void set_scene_value(Scene& scene, std::string_view path, std::string_view value) {
+  static const std::string source = "set";
+  const Where where{source};
+  const SceneKey* key = find_scene_key(path);
+  if (key == nullptr) {
+    if (is_scene_table(path)) {
+      fail(where, path, "is a table; set one of its keys: " + keys_of_table(path));
+    }
+    fail_unknown(where, path, false, nullptr);
+  }
+
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + std::string(value), source);
+  } catch (const toml::parse_error& error) {
+    std::string what = "not a TOML value: `" + std::string(value) + "` (" +
+                       std::string(error.description()) + ")";
+    if ((key->type == KeyType::Text || key->type == KeyType::Choice) && !value.starts_with('"')) {
+      what += "; strings need quotes, as in \"text\"";
+    }
+    fail(where, path, what);
+  }
+  // "0.5\nother = 1" would smuggle in a second key.
+  const toml::node* node = parsed.get("value");
+  if (parsed.size() != 1 || node == nullptr) {
+    fail(where, path, "expected one TOML value, got `" + std::string(value) + "`");
+  }
+
+  Scene changed = scene;
+  read_value(*key, *node, changed, where);
+  // The flow is given once: setting one way of giving it drops the other.
+  if (key->path == "flow.shear_velocity") changed.flow.transport_stage.reset();
+  if (key->path == "flow.transport_stage") changed.flow.shear_velocity = 0.0;
+  const std::vector<std::string> given{std::string(key->path)};
+  validate_impl(changed, Where{source, nullptr, &given});
+  scene = std::move(changed);
+}
+
+std::string scene_to_toml(const Scene& scene) {
+  std::string out =
+      "# saltbed scene (written by scene_to_toml). SI units; every key in docs/scenes.md.\n";
+  std::string_view current_table;
+  for (const SceneKey& key : scene_keys()) {
+    if (key.table() != current_table) {
+      current_table = key.table();
+      out += "\n[" + std::string(current_table) + "]\n";
+      if (current_table == "effects") {
+        out += "# Gravity and buoyancy always act; these switch the rest.\n";
+      }
+    }
+    write_key(out, key, scene);
+  }
+  return out;
+}
+
+}  // namespace saltbed

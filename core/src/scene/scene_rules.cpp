@@ -1,0 +1,172 @@
+#include "scene_rules.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "saltbed/error.hpp"
+#include "saltbed/scene/scene_schema.hpp"
+#include "saltbed/support/number_text.hpp"
+#include "toml_text.hpp"
+
+namespace saltbed {
+
+namespace {
+
+// Numbers in scene messages are written as in scene files ("5e-4").
+std::string show(double value) { return shortest_text(value, ExponentForm::AsWritten); }
+
+void check_count(const Where& where, const SceneKey& key, std::uint64_t value) {
+  if (value < key.minimum || value > kMaxTomlInteger) {
+    fail(where, key.path,
+         "must be an integer in [" + std::to_string(key.minimum) + ", " +
+             std::to_string(kMaxTomlInteger) + "], got " + std::to_string(value));
+  }
+}
+
+void check_real(const Where& where, const SceneKey& key, double value) {
+  if (!key.range.contains(value)) {
+    fail(where, key.path, requirement_text(key.range, key.unit) + ", got " + show(value));
+  }
+}
+
+}  // namespace
+
+void check_key_ranges(const Scene& scene, const Where& where) {
+  // The accessors take a Scene&; they only read here.
+  Scene& read = const_cast<Scene&>(scene);
+  for (const SceneKey& key : scene_keys()) {
+    if (!key.is_checked(scene)) continue;
+    switch (key.type) {
+      case KeyType::Real: check_real(where, key, key.real(read)); break;
+      case KeyType::OptionalReal: check_real(where, key, *key.optional_real(read)); break;
+      case KeyType::Count: check_count(where, key, key.count(read)); break;
+      case KeyType::Vector2: {
+        const Eigen::Vector2d& v = key.vector(read);
+        if (!key.range.contains(v.x()) || !key.range.contains(v.y())) {
+          fail(where, key.path,
+               "must be two numbers each " + key.range.text() + " (" + std::string(key.unit) +
+                   "), got [" + show(v.x()) + ", " + show(v.y()) + "]");
+        }
+        break;
+      }
+      case KeyType::Choice:
+        if (key.choice_name(scene).empty()) {
+          fail(where, key.path, "holds a value that has no name (a cast out of the enumeration)");
+        }
+        break;
+      case KeyType::Boolean:
+      case KeyType::Text:
+        break;
+    }
+  }
+}
+
+void check_name(const Scene& scene, const Where& where) {
+  if (scene.name.empty()) fail(where, "name", "must not be empty");
+  if (!toml_round_trips(scene.name)) fail(where, "name", "must be UTF-8 text, as TOML is");
+}
+
+void check_flow_given(const Scene& scene, const Where& where) {
+  const FlowParameters& flow = scene.flow;
+  if (flow.transport_stage && flow.shear_velocity != 0.0) {
+    fail(where, "flow.shear_velocity",
+         "given together with flow.transport_stage = " + show(*flow.transport_stage) +
+             "; give the flow once, by u* (m/s) or by the transport stage");
+  }
+  // Only saltation flies through the flow; the other stages need none.
+  if (!flow.transport_stage && flow.shear_velocity == 0.0 &&
+      scene.run.stage == RunStage::Saltation) {
+    fail(where, "flow.shear_velocity",
+         "the scene gives no flow: give flow.shear_velocity (m/s) or flow.transport_stage");
+  }
+  // 0 in the Scene means "not given" (the bed's mean diameter); a file that
+  // writes 0 or less asks for a wall without roughness, which the rough and
+  // transitional laws cannot take.
+  if ((where.gave("flow.roughness_height") && !(flow.roughness_height > 0.0)) ||
+      !(flow.roughness_height >= 0.0) || !std::isfinite(flow.roughness_height)) {
+    fail(where, "flow.roughness_height",
+         "must be a finite number > 0 (m) when given (leave it out for bed.mean_diameter), got " +
+             show(flow.roughness_height));
+  }
+}
+
+void check_grain_sinks(const Scene& scene, const Where& where) {
+  if (!(scene.particle.density > scene.fluid.density)) {
+    fail(where, "particle.density",
+         "rho_s = " + show(scene.particle.density) + " kg/m^3 must exceed fluid.density = " +
+             show(scene.fluid.density) +
+             " kg/m^3: a grain no denser than the fluid does not settle, so it cannot saltate");
+  }
+}
+
+void check_frictions(const Scene& scene, const Where& where) {
+  const CollisionParameters& c = scene.collision;
+  if (c.kinetic_friction > c.static_friction) {
+    fail(where, "collision.kinetic_friction",
+         "kinetic friction f_k = " + show(c.kinetic_friction) +
+             " must not exceed static friction f_s = " + show(c.static_friction));
+  }
+}
+
+void check_bed_model(const Scene& scene, const Where& where) {
+  const BedModelParameters& m = scene.bed_model;
+  if (m.lattice_origin && !(*m.lattice_origin >= 0.0 &&
+                            *m.lattice_origin < scene.bed.mean_diameter)) {
+    fail(where, "bed.lattice_origin",
+         "must be in [0, bed.mean_diameter) = [0, " + show(scene.bed.mean_diameter) +
+             ") (m) when given, got " + show(*m.lattice_origin));
+  }
+  if (m.model != BedModel::Kharlamov && scene.run.stage != RunStage::Saltation) {
+    fail(where, "bed.model",
+         "is " + toml_string(bed_model_name(m.model)) +
+             ", but the bed and collision stages study the paper's bed only: use "
+             "\"kharlamov\" or run.stage = \"saltation\"");
+  }
+}
+
+void check_stage(const Scene& scene, const Where& where) {
+  if (scene.run.stage == RunStage::Bed && scene.run.hops < 2) {
+    fail(where, "run.hops", "the bed stage builds beds of run.hops spheres: at least 2");
+  }
+  if (scene.run.stage == RunStage::Collision && !(scene.run.start.velocity.y() < 0.0)) {
+    fail(where, "run.start.velocity",
+         "the collision stage follows a straight descent from the start state: vy must be < 0 "
+         "(m/s), got " + show(scene.run.start.velocity.y()));
+  }
+}
+
+void check_start_above_reach(const Scene& scene, const Where& where) {
+  // The first section is built when the grain descends to the bed's
+  // reachable top (section.hpp); a grain starting below it could already
+  // overlap a sphere that no section holds yet.
+  const double radius = 0.5 * scene.particle.diameter;
+  const double reach = std::max(reachable_top_height(scene.bed),
+                                model_reachable_top(scene.bed_model, scene.bed));
+  const double lowest_start = reach + radius;
+  const double height = scene.run.start.height;
+  if (!(height >= lowest_start)) {
+    fail(where, "run.start.height",
+         "y = " + show(height) +
+             " m starts the grain inside the bed's reach: the centre must be at least at the "
+             "highest top a bed sphere can have (or the impact level) plus the grain radius, " +
+             significant_text(reach, 6) + " + " + significant_text(radius, 6) + " = " +
+             significant_text(lowest_start, 6) + " m");
+  }
+}
+
+void check_engine_structs(const Scene& scene, const Where& where) {
+  // Every key is in range by now, so a failure here is a bound that is not
+  // a key; the struct's own message says which.
+  const auto run = [&](std::string_view table, const auto& parameters) {
+    try {
+      parameters.validate();
+    } catch (const InputError& error) {
+      fail(where, table, error.what());
+    }
+  };
+  run("bed", scene.bed);
+  run("collision", impact_parameters(scene.collision, scene.fluid.density,
+                                     scene.forces.added_mass_coefficient));
+}
+
+}  // namespace saltbed

@@ -1,0 +1,42 @@
+# The engine's public headers (core/include/saltbed) are its interface: they
+# include only each other, the standard library, Eigen and nothing of the
+# modules above or of saltbed::support (core links support privately, so a
+# public header that included it would not compile for a user of core). Each
+# header also sits in its stage's folder, or is one of the shared few.
+#   cmake -DCORE_INCLUDE=core/include -P core_headers.cmake
+
+cmake_minimum_required(VERSION 3.25)
+set(shared error.hpp require.hpp sphere.hpp angles.hpp random_stream.hpp)
+set(stages bed section contact impulse forces flight trajectory ensemble scene studies)
+file(GLOB_RECURSE headers RELATIVE ${CORE_INCLUDE}/saltbed ${CORE_INCLUDE}/saltbed/*.hpp)
+list(LENGTH headers count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "no headers under ${CORE_INCLUDE}/saltbed")
+endif()
+set(failures "")
+foreach(header IN LISTS headers)
+  get_filename_component(folder ${header} DIRECTORY)
+  get_filename_component(name ${header} NAME)
+  if(folder STREQUAL "")
+    if(NOT name IN_LIST shared)
+      string(APPEND failures "  ${header}: a top-level header that is not one of the shared (${shared})\n")
+    endif()
+  elseif(NOT folder IN_LIST stages)
+    string(APPEND failures "  ${header}: folder ${folder} is not a pipeline stage (${stages})\n")
+  endif()
+  file(STRINGS ${CORE_INCLUDE}/saltbed/${header} includes REGEX "^#include \"")
+  foreach(line IN LISTS includes)
+    if(NOT line MATCHES "^#include \"saltbed/([a-z_]+/)?[a-z_0-9]+\\.hpp\"")
+      string(APPEND failures "  ${header}: ${line}\n")
+      continue()
+    endif()
+    string(REGEX REPLACE "^#include \"saltbed/(.*)\"" "\\1" target "${line}")
+    if(NOT EXISTS ${CORE_INCLUDE}/saltbed/${target})
+      string(APPEND failures "  ${header}: includes ${target}, which is not a public header of core\n")
+    endif()
+  endforeach()
+endforeach()
+if(failures)
+  message(FATAL_ERROR "core's public headers break the layering:\n${failures}")
+endif()
+message(STATUS "${count} public headers of core, each in its stage, including only core")
