@@ -184,8 +184,7 @@ void add_particle_and_bed(std::vector<SceneKey>& keys) {
                   SALTBED_CHOICE(kSectionStartDescriptors, section_start)});
   keys.push_back(
       {.path = "bed.model", .type = KeyType::Choice,
-       .written_comment = "bed and collision model: kharlamov (the paper), sekine_kikkawa, "
-                          "nino_garcia, loukertchenko or lee_hsu (docs/models.md)",
+       .quantity = "bed and collision model", .note = " (docs/models.md)",
        .doc = "the bed and collision model: the paper's, or one it reviews "
               "([models.md](models.md))",
        .default_text = "\"kharlamov\"",
@@ -397,7 +396,6 @@ std::string choice_list(const std::vector<std::string_view>& names, bool quoted)
 }
 
 std::string key_comment(const SceneKey& key) {
-  if (!key.written_comment.empty()) return std::string(key.written_comment);
   std::string comment(key.quantity);
   switch (key.type) {
     case KeyType::Boolean:

@@ -52,9 +52,6 @@ struct SceneKey {
   // ("> fluid.density", ">= f_k").
   std::string_view range_rule = {};
   std::string_view note = {};  // the comment's tail, after the range
-  // The whole comment, for the one key whose comment the parts above cannot
-  // compose (bed.model tags the paper's model); empty: composed.
-  std::string_view written_comment = {};
   std::string_view doc = {};   // docs/scenes.md's meaning: one line
   // docs/scenes.md's default: TOML text of the Scene's default, or a phrase
   // ("required", "none", "not given: ...") for keys without one.
