@@ -25,6 +25,7 @@ add_library(saltbed_core
   src/bed/outline.cpp
   src/bed/sphere_bed.cpp
   src/contact/contact.cpp
+  src/contact/contact_geometry.cpp
   src/ensemble/clustered_mean.cpp
   src/ensemble/ensemble.cpp
   src/flight/flight_integrator.cpp

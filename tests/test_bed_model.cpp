@@ -311,7 +311,7 @@ TEST(BedModel, NinoGarciaRandomPointIsUniformAndTheAngleFollowsItsGeometry) {
     const Eigen::Vector2d offset = c.before.position - Eigen::Vector2d(c.bed.x, c.bed.y);
     EXPECT_NEAR(offset.norm(), R, 1e-12 * R);
     // The impulse law's angle is the geometry's (eq. 4 on the implied particle).
-    EXPECT_NEAR(c.impact.alpha, std::atan2(-offset.x(), offset.y()), 1e-12);
+    EXPECT_NEAR(c.impact.geometry.alpha, std::atan2(-offset.x(), offset.y()), 1e-12);
     zeta.push_back(recovered_zeta(i, R, scene.bed_model.neighbour_spacing_ratio *
                                             scene.bed.mean_diameter));
   }

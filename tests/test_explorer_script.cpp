@@ -116,8 +116,9 @@ TEST(ExplorerScript, DumpGivesTheCursorExactly) {
   text << in.rdbuf();
   const std::string json = text.str();
   const ImpactRecord& first = state.session->history().impacts[0].record;
-  EXPECT_NE(json.find("\"alpha\": \"" + shortest_text(first.collision.impact.alpha) + "\""),
-            std::string::npos)
+  EXPECT_NE(
+      json.find("\"alpha\": \"" + shortest_text(first.collision.impact.geometry.alpha) + "\""),
+      std::string::npos)
       << json;
   EXPECT_NE(json.find("\"number\": 1"), std::string::npos);
   EXPECT_NE(json.find("\"hop\": 1"), std::string::npos);

@@ -46,7 +46,8 @@ TEST(ExplorerSession, ThirdCollisionIsTheEnginesThird) {
   EXPECT_EQ(*session.selected_impact(), 2u);
   const ImpactRecord& shown = session.history().impacts[*session.selected_impact()].record;
   const ImpactRecord& third = engine.impacts[2];
-  EXPECT_EQ(shown.collision.impact.alpha, third.collision.impact.alpha);  // same bits
+  EXPECT_EQ(shown.collision.impact.geometry.alpha,
+            third.collision.impact.geometry.alpha);  // same bits
   EXPECT_EQ(shown.collision.bed.x, third.collision.bed.x);
   EXPECT_EQ(shown.collision.bed.y, third.collision.bed.y);
   EXPECT_EQ(shown.collision.bed.r, third.collision.bed.r);
@@ -208,7 +209,7 @@ TEST(ExplorerSession, AModelSwitchRestartsWithThatModelsCollisions) {
       EXPECT_EQ(session.history().impacts[k].record.hop, engine.impacts[k].hop) << k;
       EXPECT_EQ(shown.impact.mode, e.impact.mode) << k;
       EXPECT_EQ(shown.has_geometry(), has_contact_geometry(model)) << k;
-      EXPECT_EQ(shown.impact.alpha, e.impact.alpha) << k;  // same bits
+      EXPECT_EQ(shown.impact.geometry.alpha, e.impact.geometry.alpha) << k;  // same bits
       EXPECT_EQ(shown.bed.x, e.bed.x) << k;
       EXPECT_EQ(shown.bed.y, e.bed.y) << k;
       EXPECT_EQ(shown.bed.r, e.bed.r) << k;

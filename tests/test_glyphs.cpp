@@ -60,14 +60,14 @@ TEST(Glyphs, DrawBedSkipsSpheresOutsideItsWindow) {
   EXPECT_EQ(canvas.ellipses.size(), 2u);
 }
 
-ContactGeometry contact_at_30_degrees() {
-  ContactGeometry c;
+ImpactSite contact_at_30_degrees() {
+  ImpactSite c;
   c.bed = {0.0, 0.0, 0.5 * kD};
-  c.normal = Eigen::Vector2d(-0.5, std::sqrt(3.0) / 2.0);
-  c.tangent = Eigen::Vector2d(c.normal.y(), -c.normal.x());
-  c.contact_point = 0.5 * kD * c.normal;
-  c.grain_centre = kD * c.normal;
-  c.alpha = 0.5235987755982988;  // 30 degrees
+  c.frame.normal = Eigen::Vector2d(-0.5, std::sqrt(3.0) / 2.0);
+  c.frame.tangent = Eigen::Vector2d(c.frame.normal.y(), -c.frame.normal.x());
+  c.frame.contact_point = 0.5 * kD * c.frame.normal;
+  c.grain_centre = kD * c.frame.normal;
+  c.frame.alpha = 0.5235987755982988;  // 30 degrees
   return c;
 }
 

@@ -37,7 +37,7 @@ TEST(ImpactDescription, StickImpactRowsNameEquationTenForTheImpulses) {
   EXPECT_DOUBLE_EQ(rows.at("normal_impulse").number(), impact.normal_impulse);
   EXPECT_EQ(rows.at("alpha").equation, 4);
   EXPECT_EQ(rows.at("alpha").unit, "rad");
-  EXPECT_DOUBLE_EQ(rows.at("alpha").number(), impact.alpha);
+  EXPECT_DOUBLE_EQ(rows.at("alpha").number(), impact.geometry.alpha);
   EXPECT_EQ(rows.at("velocity").equation, 9);
   EXPECT_EQ(rows.at("velocity").unit, "m/s");
   EXPECT_EQ(rows.at("velocity").moment, ImpactMoment::After);

@@ -119,13 +119,13 @@ TEST(ImpulseLaw, FlatContactFrameAndAngle) {
   // Grain straight above the bed sphere: n up, tau downstream, alpha 0.
   const ImpactResult result = resolve_impact(state(0.0, 1.0, 0.3, -1.0, 0.0), {0.5, 2650.0},
                                              {0.0, 0.0, 0.5}, ImpactParameters{});
-  EXPECT_DOUBLE_EQ(result.alpha, 0.0);
-  EXPECT_DOUBLE_EQ(result.normal.x(), 0.0);
-  EXPECT_DOUBLE_EQ(result.normal.y(), 1.0);
-  EXPECT_DOUBLE_EQ(result.tangent.x(), 1.0);
-  EXPECT_DOUBLE_EQ(result.tangent.y(), 0.0);
-  EXPECT_DOUBLE_EQ(result.contact_point.x(), 0.0);
-  EXPECT_DOUBLE_EQ(result.contact_point.y(), 0.5);
+  EXPECT_DOUBLE_EQ(result.geometry.alpha, 0.0);
+  EXPECT_DOUBLE_EQ(result.geometry.normal.x(), 0.0);
+  EXPECT_DOUBLE_EQ(result.geometry.normal.y(), 1.0);
+  EXPECT_DOUBLE_EQ(result.geometry.tangent.x(), 1.0);
+  EXPECT_DOUBLE_EQ(result.geometry.tangent.y(), 0.0);
+  EXPECT_DOUBLE_EQ(result.geometry.contact_point.x(), 0.0);
+  EXPECT_DOUBLE_EQ(result.geometry.contact_point.y(), 0.5);
   EXPECT_DOUBLE_EQ(result.v_n_before, -1.0);
   EXPECT_DOUBLE_EQ(result.v_tau_before, 0.3);
 }
@@ -141,15 +141,15 @@ TEST(ImpulseLaw, AlphaFollowsEquation4) {
     grain.velocity = -n + Eigen::Vector2d(0.1, 0.0);
     const ImpactResult result = resolve_impact(grain, {r, 2650.0}, bed, ImpactParameters{});
     const double eq4 = std::atan((bed.x - position.x()) / (position.y() - bed.y));
-    EXPECT_NEAR(result.alpha, eq4, kRoundingTolerance) << "alpha " << alpha;
-    EXPECT_NEAR(result.alpha, alpha, kRoundingTolerance) << "alpha " << alpha;
+    EXPECT_NEAR(result.geometry.alpha, eq4, kRoundingTolerance) << "alpha " << alpha;
+    EXPECT_NEAR(result.geometry.alpha, alpha, kRoundingTolerance) << "alpha " << alpha;
     // A bed sphere downstream of the grain gives alpha > 0 and a tangent
     // climbing downstream over it.
     if (alpha > 0.0) {
       EXPECT_GT(bed.x, position.x());
-      EXPECT_GT(result.tangent.y(), 0.0);
+      EXPECT_GT(result.geometry.tangent.y(), 0.0);
     }
-    EXPECT_GT(result.tangent.x(), 0.0);
+    EXPECT_GT(result.geometry.tangent.x(), 0.0);
   }
 }
 
@@ -215,7 +215,7 @@ TEST(ImpulseLaw, ConservesAngularMomentumAboutTheContactPoint) {
     const double before =
         contact_angular_momentum(result, r, result.v_tau_before, impact.grain.omega);
     const double after = contact_angular_momentum(
-        result, r, result.velocity_after.dot(result.tangent), result.omega_after);
+        result, r, result.velocity_after.dot(result.geometry.tangent), result.omega_after);
     // Scale of the terms that cancel: J |omega| + m' r |v_tau| before and after.
     const double scale = result.inertia.moment_of_inertia *
                              (std::abs(impact.grain.omega) + std::abs(result.omega_after)) +
@@ -262,7 +262,7 @@ TEST(ImpulseLaw, PlasticImpactStopsTheNormalVelocity) {
   const ImpactResult result = resolve_impact(state(0.0, 1.0, 0.7, -1.1, 2.0), {0.5, 2650.0},
                                              bed_at_angle({0.0, 1.0}, 0.5, 0.4, -0.3), parameters);
   EXPECT_NEAR(result.v_n_after, 0.0, kRoundingTolerance);
-  EXPECT_NEAR(result.velocity_after.dot(result.normal), 0.0, kRoundingTolerance);
+  EXPECT_NEAR(result.velocity_after.dot(result.geometry.normal), 0.0, kRoundingTolerance);
   EXPECT_LT(result.energy_after, result.energy_before);
 }
 
@@ -320,7 +320,8 @@ TEST(ImpulseLaw, StickStopsTheContactPoint) {
   const ImpactResult result = resolve_impact(state(0.0, 0.0, 0.1, -1.0, 50.0), {r, 2650.0},
                                              bed_at_angle({0.0, 0.0}, r, r, 0.2), parameters);
   ASSERT_EQ(result.mode, ImpactMode::Stick);
-  const double v_tau_contact = result.velocity_after.dot(result.tangent) + r * result.omega_after;
+  const double v_tau_contact =
+      result.velocity_after.dot(result.geometry.tangent) + r * result.omega_after;
   EXPECT_NEAR(v_tau_contact, 0.0, kRoundingTolerance);
   EXPECT_NEAR(result.v_tau_contact_after, 0.0, kRoundingTolerance);
   // Eq. 10 as printed.
@@ -422,12 +423,12 @@ TEST(ImpulseLaw, ContactNearPlusMinus90Degrees) {
     grain.velocity = -0.7 * n + Eigen::Vector2d(0.0, -0.3);
     const Sphere bed = bed_at_angle(position, r, r, alpha);
     const ImpactResult result = resolve_impact(grain, {r, 2650.0}, bed, ImpactParameters{});
-    EXPECT_NEAR(result.alpha, alpha, 1e-9) << "alpha " << alpha;
+    EXPECT_NEAR(result.geometry.alpha, alpha, 1e-9) << "alpha " << alpha;
     EXPECT_TRUE(result.velocity_after.allFinite());
     EXPECT_TRUE(std::isfinite(result.omega_after));
-    EXPECT_NEAR(result.normal.norm(), 1.0, kRoundingTolerance);
-    EXPECT_NEAR(result.normal.dot(result.tangent), 0.0, kRoundingTolerance);
-    EXPECT_GT(result.velocity_after.dot(result.normal), 0.0);
+    EXPECT_NEAR(result.geometry.normal.norm(), 1.0, kRoundingTolerance);
+    EXPECT_NEAR(result.geometry.normal.dot(result.geometry.tangent), 0.0, kRoundingTolerance);
+    EXPECT_GT(result.velocity_after.dot(result.geometry.normal), 0.0);
   }
 }
 
@@ -439,9 +440,9 @@ TEST(ImpulseLaw, VerySmallBedSphere) {
   const Sphere bed = bed_at_angle(position, r, 1e-3 * r, 0.7);
   const ImpactResult result = resolve_impact(state(position.x(), position.y(), 0.5, -1.0, 10.0),
                                              {r, 2650.0}, bed, ImpactParameters{});
-  EXPECT_NEAR(result.alpha, 0.7, 1e-9);
+  EXPECT_NEAR(result.geometry.alpha, 0.7, 1e-9);
   EXPECT_TRUE(result.velocity_after.allFinite());
-  EXPECT_NEAR((result.contact_point - Eigen::Vector2d(bed.x, bed.y)).norm(), bed.r,
+  EXPECT_NEAR((result.geometry.contact_point - Eigen::Vector2d(bed.x, bed.y)).norm(), bed.r,
               kContactDistanceTolerance * (r + bed.r));
   EXPECT_LE(result.energy_after, result.energy_before);
 }

@@ -59,7 +59,7 @@ class Checker final : public SaltationObserver {
     if (impact.penetration > kMaxPenetrationRatio * diameter_) ++penetrations;
     if (i.energy_after > i.energy_before * (1.0 + kEnergyRounding)) ++energy_gains;
     if (!i.velocity_after.allFinite() || !std::isfinite(i.omega_after) ||
-        !std::isfinite(i.alpha)) {
+        !std::isfinite(i.geometry.alpha)) {
       ++non_finite;
     }
   }
@@ -256,7 +256,8 @@ TEST_F(Stability, CollisionAnglesNearNinetyDegrees) {
   const std::vector<CollisionRecord> records = collision_stage(hard_scene("alpha_near_90"));
   expect_sound_impacts(records);
   double largest = 0.0;
-  for (const CollisionRecord& c : records) largest = std::max(largest, std::abs(c.impact.alpha));
+  for (const CollisionRecord& c : records)
+    largest = std::max(largest, std::abs(c.impact.geometry.alpha));
   EXPECT_GT(largest * 180.0 / std::numbers::pi, 80.0);
 }
 

@@ -12,9 +12,9 @@
 
 namespace saltbed::render {
 
-ContactGeometry contact_geometry(const ImpactResult& impact, const Sphere& bed,
-                                 const Eigen::Vector2d& grain_centre) {
-  return {bed, grain_centre, impact.contact_point, impact.normal, impact.tangent, impact.alpha};
+ImpactSite impact_site(const ImpactResult& impact, const Sphere& bed,
+                       const Eigen::Vector2d& grain_centre) {
+  return {bed, grain_centre, impact.geometry};
 }
 
 namespace {
@@ -74,16 +74,19 @@ void draw_angle(Canvas& canvas, const FrameInD& f, double alpha, const ContactFr
 
 }  // namespace
 
-void draw_contact_frame(Canvas& canvas, const DiameterTransform& in_d,
-                        const ContactGeometry& contact, const ContactFrameStyle& style) {
-  const FrameInD f{in_d.centre(contact.bed), in_d.point(contact.grain_centre),
-                   in_d.point(contact.contact_point), in_d.length(contact.bed.r), contact.normal,
-                   contact.tangent};
+void draw_contact_frame(Canvas& canvas, const DiameterTransform& in_d, const ImpactSite& contact,
+                        const ContactFrameStyle& style) {
+  const FrameInD f{in_d.centre(contact.bed),
+                   in_d.point(contact.grain_centre),
+                   in_d.point(contact.frame.contact_point),
+                   in_d.length(contact.bed.r),
+                   contact.frame.normal,
+                   contact.frame.tangent};
   if (style.angle_over_arrows) {
     if (style.arrows) draw_arrows(canvas, f, style);
-    draw_angle(canvas, f, contact.alpha, style);
+    draw_angle(canvas, f, contact.frame.alpha, style);
   } else {
-    draw_angle(canvas, f, contact.alpha, style);
+    draw_angle(canvas, f, contact.frame.alpha, style);
     if (style.arrows) draw_arrows(canvas, f, style);
   }
   if (style.grain_marker)

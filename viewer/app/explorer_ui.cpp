@@ -199,7 +199,7 @@ std::optional<std::uint64_t> collisions_table(const Session& s, std::optional<st
       ImGui::Text("%.2f", in_d.length(c.before.position.x()));
       ImGui::TableSetColumnIndex(3);
       if (c.has_geometry()) {
-        ImGui::Text("%.1f", degrees(c.impact.alpha));
+        ImGui::Text("%.1f", degrees(c.impact.geometry.alpha));
       } else {
         ImGui::TextDisabled("-");
       }
@@ -685,7 +685,7 @@ void ExplorerUi::history_panel(ExplorerState& state) {
       ++takeoffs;
       continue;
     }
-    angles.push_back(degrees(impact.record.collision.impact.alpha));
+    angles.push_back(degrees(impact.record.collision.impact.geometry.alpha));
   }
   ImGui::Text("Up to the cursor:");
   plot("hop length", lengths, "D");

@@ -366,7 +366,7 @@ std::string state_json(const ExplorerState& state) {
       // A level model's bed sphere is the particle it implies.
       j["collision"] = {{"number", *k + 1},
                         {"hop", r.hop},
-                        {"alpha", exact(c.impact.alpha)},
+                        {"alpha", exact(c.impact.geometry.alpha)},
                         {"bed_x", exact(c.bed.x)},
                         {"bed_y", exact(c.bed.y)},
                         {"bed_r", exact(c.bed.r)},

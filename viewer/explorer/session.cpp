@@ -413,7 +413,8 @@ const ReferenceComparison& Session::reference_comparison() {
   reference_->compared = true;
   reference_->length_error = std::abs(hop.record.length() - flown.hop.length());
   reference_->apex_error = std::abs(hop.record.apex_y - flown.hop.apex_y);
-  reference_->alpha_error = std::abs(actual.collision.impact.alpha - ref.collision.impact.alpha);
+  reference_->alpha_error =
+      std::abs(actual.collision.impact.geometry.alpha - ref.collision.impact.geometry.alpha);
   reference_->speed_error = std::abs(actual.collision.before.velocity.norm() -
                                      ref.collision.before.velocity.norm());
   const BedModel bed_model = segment_at(hop.first_position).scene.bed_model.model;

@@ -241,7 +241,7 @@ void draw_trajectory(render::Canvas& canvas, const Frame& f, const ViewLayers& l
   // Contact points of the impacts in view.
   const std::uint64_t position = f.session.position();
   for (const ImpactTrack& impact : history.impacts) {
-    const Point c = in_d(f, impact.record.collision.impact.contact_point);
+    const Point c = in_d(f, impact.record.collision.impact.geometry.contact_point);
     if (c.x < f.world.x0 - 1.0 || c.x > f.world.x1 + 1.0) continue;
     const bool past = impact.position <= position;
     if (!past && !layers.future) continue;
@@ -379,7 +379,8 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
                         {{palette::kContact, 1.6, {}}, palette::kContact.with_alpha(0.55)});
   }
   const Eigen::Vector2d touching_m =
-      c.has_geometry() ? Eigen::Vector2d(i.contact_point + 0.5 * f.D * i.normal) : c.before.position;
+      c.has_geometry() ? Eigen::Vector2d(i.geometry.contact_point + 0.5 * f.D * i.geometry.normal)
+                       : c.before.position;
   const Point touching = in_d(f, touching_m);
   // A ghost of the grain where it touched.
   render::draw_grain(canvas, f.in_d, touching_m, 0.5 * f.D,
@@ -402,8 +403,7 @@ void draw_collision(render::Canvas& canvas, const Frame& f, const ViewLayers& la
     render::ContactFrameStyle frame;
     frame.arrow_length = std::max(1.0, kMinArrowPixels / f.pixels_per_d);
     frame.arc_min_radius = 0.5 * kMinArrowPixels / f.pixels_per_d;
-    render::draw_contact_frame(canvas, f.in_d, render::contact_geometry(i, c.bed, touching_m),
-                               frame);
+    render::draw_contact_frame(canvas, f.in_d, render::impact_site(i, c.bed, touching_m), frame);
   }
   if (layers.velocity) {
     // In u* per D; labelled near the grain, where the arrows are in view at

@@ -16,10 +16,4 @@ constexpr double degrees(double radians) { return radians * 180.0 / std::numbers
 
 constexpr double radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
 
-// 180 / pi rounded once. The accuracy study's angle errors (accuracy.csv,
-// summary.json, the work-precision figure) were computed as one
-// multiplication by it; they keep that arithmetic, so that a restructuring
-// moves none of their digits. Everything else converts with degrees().
-inline constexpr double kDegreesPerRadian = degrees(1.0);
-
 }  // namespace saltbed

@@ -129,9 +129,9 @@ void write_collision_row(std::ostream& out, const ImpactRecord& record) {
   out << record.trajectory << ',' << record.hop << ',' << n(c.time) << ','
       << n(c.before.position.x()) << ',' << n(c.before.position.y()) << ',';
   if (c.has_geometry()) {
-    out << n(c.bed.x) << ',' << n(c.bed.y) << ',' << n(c.bed.r) << ',' << n(i.alpha) << ','
-        << n(i.contact_point.x()) << ',' << n(i.contact_point.y()) << ',' << n(i.normal.x())
-        << ',' << n(i.normal.y()) << ',';
+    out << n(c.bed.x) << ',' << n(c.bed.y) << ',' << n(c.bed.r) << ',' << n(i.geometry.alpha) << ','
+        << n(i.geometry.contact_point.x()) << ',' << n(i.geometry.contact_point.y()) << ','
+        << n(i.geometry.normal.x()) << ',' << n(i.geometry.normal.y()) << ',';
   } else {
     // No contact geometry (Lee & Hsu): the eight geometry columns are empty.
     out << ",,,,,,,,";

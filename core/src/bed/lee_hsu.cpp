@@ -29,9 +29,9 @@ CollisionRecord lee_hsu_collision(const HopContext& context, double t, const Gra
   const GrainInertia inertia = grain_inertia(grain, context.setup.impact());
   const Eigen::Vector2d v = lee_hsu_takeoff(scene.bed_model, context.model.shear_velocity());
   ImpactResult& result = collision.impact;
-  result.normal = {0.0, 1.0};
-  result.tangent = {1.0, 0.0};
-  result.contact_point = before.position - Eigen::Vector2d(0.0, r);
+  result.geometry.normal = {0.0, 1.0};
+  result.geometry.tangent = {1.0, 0.0};
+  result.geometry.contact_point = before.position - Eigen::Vector2d(0.0, r);
   result.v_n_before = before.velocity.y();
   result.v_tau_before = before.velocity.x();
   result.v_tau_contact_before = before.velocity.x() + r * before.omega;

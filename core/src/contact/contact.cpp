@@ -11,18 +11,6 @@
 
 namespace saltbed {
 
-ContactGeometry contact_geometry(const Eigen::Vector2d& grain, double grain_radius,
-                                 const Sphere& bed) {
-  ContactGeometry geometry;
-  const Eigen::Vector2d offset = grain - Eigen::Vector2d(bed.x, bed.y);
-  geometry.alpha = collision_angle(offset);
-  geometry.normal = Eigen::Vector2d(-std::sin(geometry.alpha), std::cos(geometry.alpha));
-  if (offset.norm() > 0.0) geometry.normal = offset / offset.norm();
-  geometry.tangent = Eigen::Vector2d(geometry.normal.y(), -geometry.normal.x());
-  geometry.contact_point = grain - grain_radius * geometry.normal;
-  return geometry;
-}
-
 namespace {
 
 // Searches one sphere; state shared by the recursive halving.

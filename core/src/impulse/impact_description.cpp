@@ -73,14 +73,15 @@ void add_motion_rows(std::vector<ImpactRow>& rows, const ImpactResult& i,
 // The rows of the contact frame and of the impulse law proper.
 void add_contact_rows(std::vector<ImpactRow>& rows, const ImpactResult& i) {
   const int impulses = impulse_equation(i.mode);
-  rows.push_back({"alpha", "alpha", "\u03b1", Moment::Impact, 4, "rad", i.alpha});
+  rows.push_back({"alpha", "alpha", "\u03b1", Moment::Impact, 4, "rad", i.geometry.alpha});
   // Condition 8 chooses the mode; the mode's impulses are eq. 10 or 11.
   rows.push_back({"mode", "impulse law", "impulse law", Moment::Impact, impulses, "",
                   impact_mode_name(i.mode)});
   rows.push_back({"contact_point", "contact point", "C", Moment::Impact, std::nullopt, "m",
-                  i.contact_point});
-  rows.push_back({"normal", "n", "n", Moment::Impact, std::nullopt, "", i.normal});
-  rows.push_back({"tangent", "tau", "\u03c4", Moment::Impact, std::nullopt, "", i.tangent});
+                  i.geometry.contact_point});
+  rows.push_back({"normal", "n", "n", Moment::Impact, std::nullopt, "", i.geometry.normal});
+  rows.push_back(
+      {"tangent", "tau", "\u03c4", Moment::Impact, std::nullopt, "", i.geometry.tangent});
   rows.push_back({"v_n_before", "v_n", "v_n", Moment::Before, std::nullopt, "m/s", i.v_n_before});
   rows.push_back({"v_tau_before", "v_tau", "v_\u03c4", Moment::Before, std::nullopt, "m/s",
                   i.v_tau_before});

@@ -7,7 +7,6 @@
 #include <string>
 #include <system_error>
 
-#include "saltbed/contact/collision_angle.hpp"
 #include "saltbed/error.hpp"
 #include "saltbed/require.hpp"
 #include "saltbed/scene/scene_schema.hpp"
@@ -133,14 +132,9 @@ ImpactResult resolve_impact(const GrainState& grain, const GrainProperties& prop
         shortest_text(distance) + " differs from r + r_b = " + shortest_text(touching) +
         " by more than the relative tolerance " + shortest_text(kContactDistanceTolerance));
   }
-  result.normal = Eigen::Vector2d(dx, dy) / distance;
-  const Eigen::Vector2d& n = result.normal;
-  // Fig. 7: tau is n turned clockwise by 90 degrees. Adding +0.0 turns a
-  // -0.0 component (flat contact) into 0.0, so that printed frames read clean.
-  result.tangent = Eigen::Vector2d(n.y() + 0.0, -n.x() + 0.0);
-  const Eigen::Vector2d& tau = result.tangent;
-  result.alpha = collision_angle({dx, dy});
-  result.contact_point = grain.position - r * n;
+  result.geometry = contact_geometry(grain.position, r, bed);
+  const Eigen::Vector2d& n = result.geometry.normal;
+  const Eigen::Vector2d& tau = result.geometry.tangent;
 
   result.v_n_before = grain.velocity.dot(n);
   result.v_tau_before = grain.velocity.dot(tau);

@@ -79,8 +79,8 @@ AccuracyRow compare(const NumericsSetting& setting, const std::vector<FlownHop>&
     }
     length.push_back(std::abs(a.hop.length() - r.hop.length()) / D);
     apex.push_back(std::abs(a.hop.apex_y - r.hop.apex_y) / D);
-    alpha.push_back(std::abs(a.impact->collision.impact.alpha - r.impact->collision.impact.alpha) *
-                    kDegreesPerRadian);
+    alpha.push_back(degrees(std::abs(a.impact->collision.impact.geometry.alpha -
+                                     r.impact->collision.impact.geometry.alpha)));
     speed.push_back(std::abs(a.impact->collision.before.velocity.norm() -
                              r.impact->collision.before.velocity.norm()) /
                     u_star);
@@ -251,7 +251,9 @@ struct Ensemble {
 class EnsembleObserver final : public SaltationObserver {
  public:
   explicit EnsembleObserver(Ensemble& e) : e_(e) {}
-  void on_impact(const ImpactRecord& i) override { e_.alpha.add(i.collision.impact.alpha * kDegreesPerRadian); }
+  void on_impact(const ImpactRecord& i) override {
+    e_.alpha.add(degrees(i.collision.impact.geometry.alpha));
+  }
   void on_hop(const HopRecord& h) override {
     ++e_.hops;
     evaluations += h.evaluations;

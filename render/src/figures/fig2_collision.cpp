@@ -161,8 +161,7 @@ void draw_descent(Canvas& canvas, const Moment& m, const Fig2Styles& styles) {
   frame.grain_marker = ContactFrameStyle::Marker{2.6, palette::kInk};
   frame.contact_markers = {{4.0, palette::kInk}};
   draw_contact_frame(canvas, m.in_d,
-                     contact_geometry(m.record.impact, m.record.bed, m.record.before.position),
-                     frame);
+                     impact_site(m.record.impact, m.record.bed, m.record.before.position), frame);
   const VelocityDirection v = velocity_direction(m);
   const Stroke velocity{palette::kInk, 1.3, {}};
   canvas.arrow(v.tail, m.hit, velocity, 6.0);
@@ -206,7 +205,7 @@ void draw_labels(Canvas& canvas, const Moment& m) {
   TextStyle right = note;
   right.align = Align::End;
   right.baseline = Baseline::Bottom;
-  const double alpha_degrees = degrees(m.record.impact.alpha);
+  const double alpha_degrees = degrees(m.record.impact.geometry.alpha);
   std::snprintf(text, sizeof text, "\u03b1 = %s%.1f\u00b0 (eq. 4)",
                 alpha_degrees < 0.0 ? "\u2212" : "", std::abs(alpha_degrees));
   canvas.label({m.x1, m.hit.y + 2.0 * m.rr}, text, right, -4.0, -11.0);
@@ -278,7 +277,7 @@ void draw_fig2_collision(Canvas& canvas, const FigureContext& context) {
   const DiameterTransform in_d(D);
   const double rr = in_d.length(r);
   const Point hit = in_d.point(record.before.position);
-  const Point contact = in_d.point(record.impact.contact_point);
+  const Point contact = in_d.point(record.impact.geometry.contact_point);
   const double trigger = in_d.length(trigger_height);
   const double seg_lo = in_d.length(section.start_segment.lo);
   const double seg_hi = in_d.length(section.start_segment.hi);

@@ -47,7 +47,7 @@ class FirstObliqueImpact final : public SaltationObserver {
  public:
   void on_impact(const ImpactRecord& impact) override {
     if (found) return;
-    const double alpha = impact.collision.impact.alpha;
+    const double alpha = impact.collision.impact.geometry.alpha;
     if (alpha >= kAlphaLow && alpha <= kAlphaHigh) found = impact;
   }
   std::optional<ImpactRecord> found;
@@ -111,7 +111,7 @@ ShownImpact shown_impact(const Scene& scene, const SaltationSetup& setup, const 
     bed = c.bed;
     impact = c.impact;
     // The impact is resolved at the touching position (saltation.cpp).
-    before.position = impact.contact_point + r * impact.normal;
+    before.position = impact.geometry.contact_point + r * impact.geometry.normal;
     char text[120];
     std::snprintf(text, sizeof text, "scene \"%s\", seed %llu, trajectory 0, impact ending hop %llu",
                   scene.name.c_str(), static_cast<unsigned long long>(seed),
@@ -171,9 +171,9 @@ void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, do
   const double rb = in_d.length(bed.r);
   const double rr = in_d.length(r);
   const Point G = in_d.point(before.position);
-  const Point C = in_d.point(impact.contact_point);
-  const Eigen::Vector2d n = impact.normal;
-  const Eigen::Vector2d tau = impact.tangent;
+  const Point C = in_d.point(impact.geometry.contact_point);
+  const Eigen::Vector2d n = impact.geometry.normal;
+  const Eigen::Vector2d tau = impact.geometry.tangent;
   // Velocities drawn at the grain centre, 1 D per 0.25 m/s: v- ends at the
   // centre (coming in), v+ starts there.
   const double v_scale = 1.0 / 0.25;
@@ -207,7 +207,7 @@ void draw_contact_drawing(Canvas& canvas, const ShownImpact& shown, double D, do
   // the angle of n from the vertical, positive with the bed sphere
   // downstream); the contact plane upstream of C only (downstream it lies
   // under the tau arrow); n and tau from C, labelled on the tau side.
-  draw_contact_frame(canvas, in_d, contact_geometry(impact, bed, before.position),
+  draw_contact_frame(canvas, in_d, impact_site(impact, bed, before.position),
                      fig7_frame_style(kUnit));
 
   TextStyle label;

@@ -35,7 +35,7 @@ class ModelCollector final : public SaltationObserver {
   std::vector<double> lengths, apexes, alphas;  // m, m, rad
 
   void on_impact(const ImpactRecord& impact) override {
-    if (impact.collision.has_geometry()) alphas.push_back(impact.collision.impact.alpha);
+    if (impact.collision.has_geometry()) alphas.push_back(impact.collision.impact.geometry.alpha);
   }
   void on_hop(const HopRecord& hop) override {
     if (hop.hop < 1 || hop.outcome != HopOutcome::Impact) return;

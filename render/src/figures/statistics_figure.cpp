@@ -41,7 +41,7 @@ class Collector : public SaltationObserver {
   void on_impact(const ImpactRecord& impact) override {
     last_trajectory_ = impact.trajectory;
     last_hop_ = impact.hop;
-    last_alpha_ = impact.collision.impact.alpha;
+    last_alpha_ = impact.collision.impact.geometry.alpha;
     has_impact_ = true;
   }
   void on_hop(const HopRecord& hop) override {

@@ -152,7 +152,7 @@ void draw_strip_contents(Canvas& canvas, const Strip& strip, const DiameterTrans
                {styles.grain_outline, styles.grain_fill});
   }
   for (const ImpactRecord& impact : collector.impacts) {
-    const Point c = in_d.point(impact.collision.impact.contact_point);
+    const Point c = in_d.point(impact.collision.impact.geometry.contact_point);
     canvas.marker(c, 3.5, palette::kContact);
     canvas.marker(c, 1.4, palette::kInk);
   }

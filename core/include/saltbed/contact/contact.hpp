@@ -19,6 +19,7 @@
 #include <optional>
 #include <span>
 
+#include "saltbed/contact/contact_geometry.hpp"
 #include "saltbed/contact/path.hpp"
 #include "saltbed/sphere.hpp"
 
@@ -40,18 +41,6 @@ struct ContactOptions {
   // restart just after an impact. Touching and separating is no contact.
   double touching_tolerance = 1e-9;
 };
-
-// The geometry of a contact in the paper's C-tau-n frame (Fig. 7).
-struct ContactGeometry {
-  Eigen::Vector2d normal = Eigen::Vector2d::Zero();         // n: bed centre -> grain centre
-  Eigen::Vector2d tangent = Eigen::Vector2d::Zero();        // tau = (n_y, -n_x)
-  Eigen::Vector2d contact_point = Eigen::Vector2d::Zero();  // C = grain centre - r n
-  double alpha = 0.0;  // eq. 4: arctg((x_b - x) / (y - y_b)), as atan2 (rad)
-};
-
-// The frame of a grain of radius r centred at `grain` touching `bed`.
-ContactGeometry contact_geometry(const Eigen::Vector2d& grain, double grain_radius,
-                                 const Sphere& bed);
 
 struct Contact {
   double time = 0.0;            // time of the contact on the path

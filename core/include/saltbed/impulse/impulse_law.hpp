@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 #include <string_view>
 
+#include "saltbed/contact/contact_geometry.hpp"
 #include "saltbed/sphere.hpp"
 
 namespace saltbed {
@@ -129,10 +130,9 @@ enum class ImpactMode {
 std::string_view impact_mode_name(ImpactMode mode);
 
 struct ImpactResult {
-  double alpha = 0.0;  // collision angle (rad), eq. 4, see the top of the file
-  Eigen::Vector2d normal = Eigen::Vector2d::Zero();         // n
-  Eigen::Vector2d tangent = Eigen::Vector2d::Zero();        // tau = (n_y, -n_x)
-  Eigen::Vector2d contact_point = Eigen::Vector2d::Zero();  // C = centre - r n (m)
+  // n, tau, C (m) and the collision angle alpha (rad, eq. 4) of the
+  // contact: contact_geometry() of the grain touching the bed sphere.
+  ContactGeometry geometry;
 
   double v_n_before = 0.0;            // v_n- (m/s), < 0
   double v_tau_before = 0.0;          // v_tau- (m/s)

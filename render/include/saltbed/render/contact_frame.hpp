@@ -21,20 +21,18 @@
 
 namespace saltbed::render {
 
-// Where an impact happened, in metres: what the frame is drawn from.
-struct ContactGeometry {
-  Sphere bed;                                               // the sphere struck (m)
-  Eigen::Vector2d grain_centre = Eigen::Vector2d::Zero();   // touching the bed sphere (m)
-  Eigen::Vector2d contact_point = Eigen::Vector2d::Zero();  // C (m)
-  Eigen::Vector2d normal = Eigen::Vector2d::Zero();         // n
-  Eigen::Vector2d tangent = Eigen::Vector2d::Zero();        // tau
-  double alpha = 0.0;                                       // rad, eq. 4
+// Where an impact happened, in metres: what the frame is drawn from. The
+// frame (n, tau, C, alpha) is the impact's own (ImpactResult::geometry).
+struct ImpactSite {
+  Sphere bed;                                              // the sphere struck (m)
+  Eigen::Vector2d grain_centre = Eigen::Vector2d::Zero();  // touching the bed sphere (m)
+  ContactGeometry frame;                                   // n, tau, C (m), alpha (rad)
 };
 
-// The geometry of a resolved impact on `bed` with the grain's centre at
+// The site of a resolved impact on `bed` with the grain's centre at
 // `grain_centre` (m).
-ContactGeometry contact_geometry(const ImpactResult& impact, const Sphere& bed,
-                                 const Eigen::Vector2d& grain_centre);
+ImpactSite impact_site(const ImpactResult& impact, const Sphere& bed,
+                       const Eigen::Vector2d& grain_centre);
 
 struct ContactFrameStyle {
   // n and tau: arrows of arrow_length D from C. The n label sits at the
@@ -85,8 +83,8 @@ struct ContactFrameStyle {
   std::vector<Marker> contact_markers{{7.0, palette::kContact}, {2.5, palette::kInk}};
 };
 
-void draw_contact_frame(Canvas& canvas, const DiameterTransform& in_d,
-                        const ContactGeometry& contact, const ContactFrameStyle& style);
+void draw_contact_frame(Canvas& canvas, const DiameterTransform& in_d, const ImpactSite& contact,
+                        const ContactFrameStyle& style);
 
 // v- ending at the grain centre and v+ starting there, diameters_per_mps D
 // per m/s. Their labels sit at the arrows' far ends, or, with a
