@@ -142,6 +142,32 @@ double FlightModel::drag_factor(double relative_speed) const {
   return drag_coefficient_times_reynolds(drag_law_, relative_speed * inv_nu_d_) * (1.0 / 24.0);
 }
 
+Eigen::Vector2d FlightModel::drag_term(const Eigen::Vector2d& u_r) const {
+  return (drag_rate_ * drag_factor(u_r.norm())) * u_r;
+}
+
+// (1/2) rho C_L (pi D^2/4) (|u_r|^2_top - |u_r|^2_bottom) / m_eff, with
+// |u_r|^2_top - |u_r|^2_bottom = (u_top - u_bot)(u_top + u_bot - 2 u_p).
+double FlightModel::lift_term(double top, double bottom, double u_p) const {
+  return lift_rate_ * (top - bottom) * (top + bottom - 2.0 * u_p);
+}
+
+double FlightModel::added_mass_term(double v_p, double shear) const {
+  return added_rate_ * v_p * shear;
+}
+
+// pi a^3 rho omega_r x (u_p - u_f) / m_eff = pi a^3 rho omega_r (u_ry, -u_rx) / m_eff.
+Eigen::Vector2d FlightModel::magnus_term(double omega_r, const Eigen::Vector2d& u_r) const {
+  return (magnus_rate_ * omega_r) * Eigen::Vector2d(u_r.y(), -u_r.x());
+}
+
+double FlightModel::rotation_term(double omega_r) const {
+  const double re_w = std::abs(omega_r) * a2_over_nu_;
+  if (re_w <= kRotationSwitch) return -stokes_torque_ * omega_r;
+  const double c_w = kRotationRootCoefficient / std::sqrt(re_w) + kRotationLinearCoefficient / re_w;
+  return -inertial_torque_ * c_w * std::abs(omega_r) * omega_r;
+}
+
 FlightRate FlightModel::rate(double t, const FlightState& s, const BassetHistory* history) const {
   ++evaluations_;
   FlightRate r;
@@ -153,26 +179,15 @@ FlightRate FlightModel::rate(double t, const FlightState& s, const BassetHistory
   FlowSample center;
   if (need_center_ || need_shear_) center = flow_.sample(y);
   const Eigen::Vector2d u_r(center.velocity - up, -vp);
-  if (effects_.drag) acc += (drag_rate_ * drag_factor(u_r.norm())) * u_r;
+  if (effects_.drag) acc += drag_term(u_r);
   if (effects_.lift) {
-    const double top = flow_.velocity(y + radius_);
-    const double bottom = flow_.velocity(y - radius_);
-    acc.y() += lift_rate_ * (top - bottom) * (top + bottom - 2.0 * up);
+    acc.y() += lift_term(flow_.velocity(y + radius_), flow_.velocity(y - radius_), up);
   }
-  if (effects_.added_mass) acc.x() += added_rate_ * vp * center.shear;
+  if (effects_.added_mass) acc.x() += added_mass_term(vp, center.shear);
   if (effects_.magnus || effects_.rotation) {
     const double omega_r = s.omega + 0.5 * center.shear;
-    if (effects_.magnus) acc += (magnus_rate_ * omega_r) * Eigen::Vector2d(u_r.y(), -u_r.x());
-    if (effects_.rotation) {
-      const double re_w = std::abs(omega_r) * a2_over_nu_;
-      if (re_w <= kRotationSwitch) {
-        r.spin_rate = -stokes_torque_ * omega_r;
-      } else {
-        const double c_w =
-            kRotationRootCoefficient / std::sqrt(re_w) + kRotationLinearCoefficient / re_w;
-        r.spin_rate = -inertial_torque_ * c_w * std::abs(omega_r) * omega_r;
-      }
-    }
+    if (effects_.magnus) acc += magnus_term(omega_r, u_r);
+    if (effects_.rotation) r.spin_rate = rotation_term(omega_r);
   }
   if (effects_.basset && history != nullptr) acc += basset_rate_ * history->force(t, u_r);
   r.acceleration = acc;
@@ -200,44 +215,30 @@ Eigen::Vector2d FlightModel::submerged_weight() const {
   return effective_mass_ * gravity_acceleration_;
 }
 
+// The diagnostics: the state's flow samples, then m_eff (J) times the term.
 Eigen::Vector2d FlightModel::drag_force(const FlightState& s) const {
-  const Eigen::Vector2d u_r = fluid_velocity(s.position) - s.velocity;
-  return (effective_mass_ * drag_rate_ * drag_factor(u_r.norm())) * u_r;
+  const Eigen::Vector2d u_r(flow_.velocity(s.position.y()) - s.velocity.x(), -s.velocity.y());
+  return effective_mass_ * drag_term(u_r);
 }
 
 Eigen::Vector2d FlightModel::lift_force(const FlightState& s) const {
   const double y = s.position.y();
-  const double top = flow_.velocity(y + radius_);
-  const double bottom = flow_.velocity(y - radius_);
-  // (1/2) rho C_L (pi D^2/4) (|u_r|^2_top - |u_r|^2_bottom), written out.
-  const Eigen::Vector2d rt(top - s.velocity.x(), -s.velocity.y());
-  const Eigen::Vector2d rb(bottom - s.velocity.x(), -s.velocity.y());
-  return {0.0, effective_mass_ * lift_rate_ * (rt.squaredNorm() - rb.squaredNorm())};
+  return {0.0, effective_mass_ * lift_term(flow_.velocity(y + radius_),
+                                           flow_.velocity(y - radius_), s.velocity.x())};
 }
 
 Eigen::Vector2d FlightModel::added_mass_force(const FlightState& s) const {
-  const double volume = std::numbers::pi * diameter_ * diameter_ * diameter_ / 6.0;
-  return {added_mass_coefficient_ * rho_ * volume * s.velocity.y() * flow_.shear(s.position.y()),
-          0.0};
+  return {effective_mass_ * added_mass_term(s.velocity.y(), flow_.shear(s.position.y())), 0.0};
 }
 
 Eigen::Vector2d FlightModel::magnus_force(const FlightState& s) const {
   const FlowSample c = flow_.sample(s.position.y());
-  const double omega_r = s.omega + 0.5 * c.shear;
-  const Eigen::Vector2d relative_grain(s.velocity.x() - c.velocity, s.velocity.y());  // u_p - u_f
-  const double a = radius_;
-  // omega z x w = omega (-w_y, w_x).
-  return std::numbers::pi * a * a * a * rho_ * omega_r *
-         Eigen::Vector2d(-relative_grain.y(), relative_grain.x());
+  const Eigen::Vector2d u_r(c.velocity - s.velocity.x(), -s.velocity.y());
+  return effective_mass_ * magnus_term(s.omega + 0.5 * c.shear, u_r);
 }
 
 double FlightModel::rotation_torque(const FlightState& s) const {
-  const double omega_r = s.omega + 0.5 * flow_.shear(s.position.y());
-  const double a = radius_;
-  const double re_w = std::abs(omega_r) * a * a / nu_;
-  if (re_w <= kRotationSwitch) return -8.0 * std::numbers::pi * rho_ * nu_ * a * a * a * omega_r;
-  const double c_w = kRotationRootCoefficient / std::sqrt(re_w) + kRotationLinearCoefficient / re_w;
-  return -0.5 * c_w * rho_ * std::pow(a, 5) * std::abs(omega_r) * omega_r;
+  return inertia_ * rotation_term(s.omega + 0.5 * flow_.shear(s.position.y()));
 }
 
 }  // namespace saltbed

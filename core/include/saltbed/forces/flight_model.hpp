@@ -33,7 +33,7 @@
 //     0 in this flow and would leave only the C_M' inertia; saltation models use
 //     the v_p du/dy term, which is the Maxey & Riley form. The difference is
 //     this one term, C_M rho V v_p u'; it is kept as a separate, testable
-//     piece (added_mass_force()) so that the other form is one line away.
+//     piece (added_mass_term()) so that the other form is one line away.
 //   Magnus (effects.magnus; Rubinow & Keller 1961): F = pi a^3 rho
 //     omega_r x (u_p - u_f), omega_r = omega_p - (1/2) curl u_f
 //     = omega_p + (1/2) u'(y) (z components). Rubinow & Keller give
@@ -148,7 +148,8 @@ class FlightModel {
   double moment_of_inertia() const { return inertia_; }  // kg m^2
 
   // Each term on its own (N; torque N m), whether or not its effect is on,
-  // for tests and diagnostics.
+  // for tests and diagnostics: m_eff (or J) times the term rate() adds, so
+  // each formula is written once (the *_term functions below).
   Eigen::Vector2d submerged_weight() const;
   Eigen::Vector2d drag_force(const FlightState& s) const;
   Eigen::Vector2d lift_force(const FlightState& s) const;
@@ -158,6 +159,17 @@ class FlightModel {
 
  private:
   double drag_factor(double relative_speed) const;  // C_D Re / 24
+
+  // The terms of the equations of motion per unit effective mass (m/s^2;
+  // the rotation term per unit J, rad/s^2), from the relative velocity u_r
+  // (m/s) at the centre, the flow u (m/s) at the grain's top and bottom, the
+  // grain's velocity (u_p, v_p) and shear u' (1/s), and the relative spin
+  // omega_r = omega_p + u'/2 (rad/s). rate() adds those whose effects are on.
+  Eigen::Vector2d drag_term(const Eigen::Vector2d& u_r) const;
+  double lift_term(double top, double bottom, double u_p) const;  // along y
+  double added_mass_term(double v_p, double shear) const;         // along x
+  Eigen::Vector2d magnus_term(double omega_r, const Eigen::Vector2d& u_r) const;
+  double rotation_term(double omega_r) const;
 
   Effects effects_;
   FlowProfile flow_;
