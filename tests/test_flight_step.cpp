@@ -84,5 +84,52 @@ TEST(FlightStep, ApexInsideTheStep) {
   EXPECT_NEAR(top, 2.0 * 2.0 / (2 * 9.8), 1e-12);
 }
 
+// The Bernstein box holds every point of the step (the contact search and
+// the trigger pass over what lies outside it), and for a ballistic arc it
+// is no wider than the arc's extent plus a small part of the step's travel.
+TEST(FlightStep, BoundsHoldThePathAndAreCloseToIt) {
+  const Quintic x{{0.3, -1.0, 2.0, 0.5, -0.7, 0.2}};
+  const Quintic y{{1.0, 0.4, -4.9, 0.1, 0.3, -0.05}};
+  const StepPath path(step_from(x, y, 0.5, 1.7));
+  const PathBox box = path.bounds(0.5, 1.7);
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  for (int k = 0; k <= 10000; ++k) {
+    const double t = 0.5 + 1.2 * k / 10000.0;
+    const Vector2d p = path.position(t);
+    EXPECT_GE(p.x(), box.x_min);
+    EXPECT_LE(p.x(), box.x_max);
+    EXPECT_GE(p.y(), box.y_min);
+    EXPECT_LE(p.y(), box.y_max);
+    EXPECT_EQ(box.distance_to(p), 0.0);
+    x_lo = std::min(x_lo, p.x());
+    x_hi = std::max(x_hi, p.x());
+    y_lo = std::min(y_lo, p.y());
+    y_hi = std::max(y_hi, p.y());
+  }
+  const auto [range_lo, range_hi] = path.x_range();
+  EXPECT_EQ(range_lo, box.x_min);
+  EXPECT_EQ(range_hi, box.x_max);
+  // A point outside: the distance is to the nearest side or corner.
+  EXPECT_NEAR(box.distance_to({box.x_max + 3.0, box.y_max + 4.0}), 5.0, 1e-12);
+
+  // A ballistic arc over a short step: the hull hugs the arc.
+  const Quintic bx{{0.0, 1.0, 0.0, 0.0, 0.0, 0.0}};
+  const Quintic by{{0.0, 2.0, -4.9, 0.0, 0.0, 0.0}};
+  const StepPath arc(step_from(bx, by, 0.0, 0.1));
+  const PathBox tight = arc.bounds(0.0, 0.1);
+  EXPECT_NEAR(tight.x_min, 0.0, 1e-12);
+  EXPECT_NEAR(tight.x_max, 0.1, 1e-12);
+  EXPECT_NEAR(tight.y_min, 0.0, 1e-12);
+  // The arc rises through the whole step, so its control points rise too
+  // and the hull's top is the arc's end, y(0.1) = 0.151.
+  EXPECT_NEAR(tight.y_max, by.p(0.1), 1e-12);
+  // Over the apex (t = 2/9.8) the hull's top lies above the apex: the
+  // middle control points of the parabola, 0.2448 against 0.2041.
+  const StepPath over(step_from(bx, by, 0.0, 0.4));
+  const double apex = 2.0 * 2.0 / (2 * 9.8);
+  EXPECT_GE(over.bounds(0.0, 0.4).y_max, apex);
+  EXPECT_LE(over.bounds(0.0, 0.4).y_max, apex * 1.25);
+}
+
 }  // namespace
 }  // namespace saltbed

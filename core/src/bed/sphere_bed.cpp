@@ -63,7 +63,7 @@ class SphereBed final : public BedInteraction {
     if (!section_) return {};
     const Scene& scene = context.setup.scene();
     const double r = 0.5 * scene.particle.diameter;
-    const auto [x_lo, x_hi] = step.x_range(search_from, step.step().t1);
+    const auto [x_lo, x_hi] = step.x_range();
     try {
       section_->extend_to(x_hi, r);
     } catch (const LimitError& e) {

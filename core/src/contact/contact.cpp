@@ -94,9 +94,15 @@ std::optional<Contact> first_contact(const Path& path, double grain_radius,
   };
 
   const double min_interval = options.min_interval_fraction * (t1 - t0);
+  const PathBox box = path.bounds(t0, t1);
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const Sphere& sphere = spheres[i];
     const double reach = grain_radius + sphere.r;
+    // Out of reach of the whole stretch, touching tolerance included
+    // (sqrt(1 + tol) <= 1 + tol): the gap stays above it, nothing to search.
+    if (box.distance_to({sphere.x, sphere.y}) > reach * (1.0 + options.touching_tolerance)) {
+      continue;
+    }
     const SphereSearch search(path, sphere, reach, min_interval, options);
     const double g0 = search.gap(t0);
     const double touching = options.touching_tolerance * reach * reach;

@@ -2,8 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 namespace saltbed {
+
+namespace {
+
+// Relative rounding allowed for on the Bernstein coefficients: each is a
+// sum of at most six products of the power coefficients with exact
+// rationals, so 64 ulps of the largest magnitude is a safe bound.
+constexpr double kBernsteinRounding = 64.0 * std::numeric_limits<double>::epsilon();
+
+// The Bernstein coefficients of sum c_k s^k on [0, 1] (degree 5):
+// b_j = sum_{k <= j} C(j, k) / C(5, k) c_k. Their minimum and maximum bound
+// the polynomial on the step.
+std::pair<double, double> bernstein_range(const Eigen::Matrix<double, 1, 6>& c) {
+  // C(j, k) / C(5, k), rows j = 0..5, columns k = 0..j.
+  static constexpr double kWeights[6][6] = {
+      {1.0, 0, 0, 0, 0, 0},
+      {1.0, 1.0 / 5.0, 0, 0, 0, 0},
+      {1.0, 2.0 / 5.0, 1.0 / 10.0, 0, 0, 0},
+      {1.0, 3.0 / 5.0, 3.0 / 10.0, 1.0 / 10.0, 0, 0},
+      {1.0, 4.0 / 5.0, 6.0 / 10.0, 4.0 / 10.0, 1.0 / 5.0, 0},
+      {1.0, 1.0, 1.0, 1.0, 1.0, 1.0},
+  };
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  double magnitude = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    double b = 0.0;
+    for (int k = 0; k <= j; ++k) {
+      b += kWeights[j][k] * c(k);
+      magnitude = std::max(magnitude, std::abs(kWeights[j][k] * c(k)));
+    }
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+  const double slack = kBernsteinRounding * magnitude;
+  return {lo - slack, hi + slack};
+}
+
+}  // namespace
 
 StepPath::StepPath(const FlightStep& step) : step_(step), h_(step.t1 - step.t0) {
   // Quintic Hermite on s in [0, 1] with p, h v, h^2 a given at both ends.
@@ -22,6 +62,8 @@ StepPath::StepPath(const FlightStep& step) : step_(step), h_(step.t1 - step.t0) 
     coefficients_(axis, 4) = -15.0 * (p1 - p0) + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1;
     coefficients_(axis, 5) = 6.0 * (p1 - p0) - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1;
   }
+  std::tie(box_.x_min, box_.x_max) = bernstein_range(coefficients_.row(0));
+  std::tie(box_.y_min, box_.y_max) = bernstein_range(coefficients_.row(1));
 }
 
 Eigen::Vector2d StepPath::position(double t) const {
@@ -70,25 +112,6 @@ double StepPath::max_acceleration(double t0, double t1) const {
     squared += worst * worst;
   }
   return std::sqrt(squared) / (h_ * h_);
-}
-
-std::pair<double, double> StepPath::x_range(double t0, double t1) const {
-  // Samples, widened on each side by what the path can travel between two
-  // of them: |x(t) - x(t_k)| <= (|v_x(t_k)| + a_max delta) delta.
-  constexpr int kSamples = 16;
-  const double delta = (t1 - t0) / kSamples;
-  const double a_max = max_acceleration(t0, t1);
-  double lo = position(t0).x();
-  double hi = lo;
-  double widen = 0.0;
-  for (int k = 0; k <= kSamples; ++k) {
-    const double t = t0 + delta * k;
-    const double x = position(t).x();
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-    widen = std::max(widen, (std::abs(velocity(t).x()) + a_max * delta) * delta);
-  }
-  return {lo - widen, hi + widen};
 }
 
 double StepPath::omega(double t) const {

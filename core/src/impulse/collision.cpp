@@ -78,6 +78,7 @@ std::optional<double> first_time_at_or_below(const Path& path, double level, dou
                                              const ContactOptions& options) {
   const double f0 = path.position(t0).y() - level;
   if (f0 <= 0.0) return t0;
+  if (path.bounds(t0, t1).y_min > level) return std::nullopt;  // provably above it
   TriggerSearch search{path, level, options.min_interval_fraction * (t1 - t0)};
   const double t = search.earliest_below(t0, t1, f0, path.position(t1).y() - level);
   if (!std::isnan(t)) return t;

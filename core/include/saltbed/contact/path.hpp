@@ -7,7 +7,27 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace saltbed {
+
+// An axis-aligned box (length unit of the bed) that holds a stretch of path.
+struct PathBox {
+  double x_min = -std::numeric_limits<double>::infinity();
+  double x_max = std::numeric_limits<double>::infinity();
+  double y_min = -std::numeric_limits<double>::infinity();
+  double y_max = std::numeric_limits<double>::infinity();
+
+  // Distance from `point` to the box (0 inside): a lower bound on the
+  // distance from it to every point of the stretch.
+  double distance_to(const Eigen::Vector2d& point) const {
+    const double dx = std::max({x_min - point.x(), 0.0, point.x() - x_max});
+    const double dy = std::max({y_min - point.y(), 0.0, point.y() - y_max});
+    return std::hypot(dx, dy);
+  }
+};
 
 class Path {
  public:
@@ -19,6 +39,10 @@ class Path {
   // An upper bound on |acceleration| over [t0, t1]; the contact search uses
   // it to prove that no contact hides between two samples.
   virtual double max_acceleration(double t0, double t1) const = 0;
+  // A box guaranteed to hold the path over [t0, t1], so that the searches
+  // can pass over what the path cannot reach without evaluating it. The
+  // default holds everything: no pruning.
+  virtual PathBox bounds(double /*t0*/, double /*t1*/) const { return {}; }
 };
 
 // Flight under a constant acceleration: a parabola, or a straight line when

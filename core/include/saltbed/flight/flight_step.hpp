@@ -37,14 +37,19 @@ class StepPath final : public Path {
   // Exact bound of the interpolant's |acceleration| over [t0, t1] within
   // the step (maximum of each component's cubic, combined).
   double max_acceleration(double t0, double t1) const override;
+  // The box of the whole step's Bernstein coefficients (the quintic lies in
+  // their convex hull), widened by their rounding; [t0, t1] within the step
+  // gets the same box.
+  PathBox bounds(double /*t0*/, double /*t1*/) const override { return box_; }
 
   // Spin, linear between the step's ends (it changes only with the
   // rotation effect, smoothly).
   double omega(double t) const;
-  // Bounds of the centre's x over [t0, t1] within the step, guaranteed to
-  // contain the path and within a few percent of the step's travel of the
-  // true range: the section must hold every sphere near it.
-  std::pair<double, double> x_range(double t0, double t1) const;
+  // Bounds of the centre's x over the step (bounds()), guaranteed to
+  // contain the path: the section must hold every sphere near it. For a
+  // path close to a straight line the Bernstein hull is close to the true
+  // range.
+  std::pair<double, double> x_range() const { return {box_.x_min, box_.x_max}; }
   // The highest centre elevation over the step and when it is reached.
   double highest_y(double* when = nullptr) const;
 
@@ -55,6 +60,7 @@ class StepPath final : public Path {
   double h_;
   // Position = sum c_k s^k, s = (t - t0) / h in [0, 1], k = 0..5, per axis.
   Eigen::Matrix<double, 2, 6> coefficients_;
+  PathBox box_;
 };
 
 }  // namespace saltbed
