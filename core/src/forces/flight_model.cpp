@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "saltbed/error.hpp"
 #include "saltbed/forces/drag_law.hpp"
@@ -113,8 +114,7 @@ FlightModel::FlightModel(const FlightParameters& parameters)
   inertial_torque_ = 0.5 * rho_ * std::pow(a, 5) / inertia_;
   a2_over_nu_ = a * a / nu_;
   stokes_time_ = 1.0 / drag_rate_;
-  need_center_ = effects_.drag || effects_.magnus || effects_.basset;
-  need_shear_ = effects_.added_mass || effects_.magnus || effects_.rotation;
+  rate_with_effects_ = rate_function_for(effects_);
 
   // Settling: W(w) = submerged weight - Stokes drag * (C_D Re/24)(Re(w)).
   // C_D Re/24 >= 1 for all three laws, so the root lies in (0, w_Stokes].
@@ -168,8 +168,29 @@ double FlightModel::rotation_term(double omega_r) const {
   return -inertial_torque_ * c_w * std::abs(omega_r) * omega_r;
 }
 
-FlightRate FlightModel::rate(double t, const FlightState& s, const BassetHistory* history) const {
-  ++evaluations_;
+// The effect bits of rate_with's mask.
+enum EffectBit : unsigned {
+  kDragBit = 1u << 0,
+  kLiftBit = 1u << 1,
+  kAddedMassBit = 1u << 2,
+  kMagnusBit = 1u << 3,
+  kRotationBit = 1u << 4,
+  kBassetBit = 1u << 5,
+  kEffectSets = 1u << 6,  // every combination
+};
+
+template <unsigned kMask>
+FlightRate FlightModel::rate_with(double t, const FlightState& s,
+                                  const BassetHistory* history) const {
+  constexpr bool drag = (kMask & kDragBit) != 0;
+  constexpr bool lift = (kMask & kLiftBit) != 0;
+  constexpr bool added_mass = (kMask & kAddedMassBit) != 0;
+  constexpr bool magnus = (kMask & kMagnusBit) != 0;
+  constexpr bool rotation = (kMask & kRotationBit) != 0;
+  constexpr bool basset = (kMask & kBassetBit) != 0;
+  // The flow at the centre: u for the relative velocity, u' for the added
+  // mass and the fluid's spin.
+  constexpr bool need_center = drag || magnus || basset || added_mass || rotation;
   FlightRate r;
   r.velocity = s.velocity;
   Eigen::Vector2d acc = gravity_acceleration_;
@@ -177,21 +198,42 @@ FlightRate FlightModel::rate(double t, const FlightState& s, const BassetHistory
   const double up = s.velocity.x();
   const double vp = s.velocity.y();
   FlowSample center;
-  if (need_center_ || need_shear_) center = flow_.sample(y);
+  if constexpr (need_center) center = flow_.sample(y);
   const Eigen::Vector2d u_r(center.velocity - up, -vp);
-  if (effects_.drag) acc += drag_term(u_r);
-  if (effects_.lift) {
+  if constexpr (drag) acc += drag_term(u_r);
+  if constexpr (lift) {
     acc.y() += lift_term(flow_.velocity(y + radius_), flow_.velocity(y - radius_), up);
   }
-  if (effects_.added_mass) acc.x() += added_mass_term(vp, center.shear);
-  if (effects_.magnus || effects_.rotation) {
+  if constexpr (added_mass) acc.x() += added_mass_term(vp, center.shear);
+  if constexpr (magnus || rotation) {
     const double omega_r = s.omega + 0.5 * center.shear;
-    if (effects_.magnus) acc += magnus_term(omega_r, u_r);
-    if (effects_.rotation) r.spin_rate = rotation_term(omega_r);
+    if constexpr (magnus) acc += magnus_term(omega_r, u_r);
+    if constexpr (rotation) r.spin_rate = rotation_term(omega_r);
   }
-  if (effects_.basset && history != nullptr) acc += basset_rate_ * history->force(t, u_r);
+  if constexpr (basset) {
+    if (history != nullptr) acc += basset_rate_ * history->force(t, u_r);
+  }
   r.acceleration = acc;
   return r;
+}
+
+namespace {
+
+unsigned effect_mask(const Effects& e) {
+  return (e.drag ? kDragBit : 0u) | (e.lift ? kLiftBit : 0u) |
+         (e.added_mass ? kAddedMassBit : 0u) | (e.magnus ? kMagnusBit : 0u) |
+         (e.rotation ? kRotationBit : 0u) | (e.basset ? kBassetBit : 0u);
+}
+
+}  // namespace
+
+// Every specialisation, indexed by its mask: 64 small functions.
+FlightModel::RateFunction FlightModel::rate_function_for(const Effects& effects) {
+  static constexpr auto kTable =
+      []<unsigned... kMasks>(std::integer_sequence<unsigned, kMasks...>) {
+        return std::array<RateFunction, sizeof...(kMasks)>{&FlightModel::rate_with<kMasks>...};
+      }(std::make_integer_sequence<unsigned, kEffectSets>{});
+  return kTable[effect_mask(effects)];
 }
 
 double FlightModel::response_time(const FlightState& s) const {

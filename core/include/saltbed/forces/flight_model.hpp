@@ -119,7 +119,13 @@ class FlightModel {
   // Thread safety: rate() counts its calls in a plain (non-atomic) counter,
   // so one model must not be used from two threads at once; copy it (it is
   // cheap: no heap memory) to get one model per thread.
-  FlightRate rate(double t, const FlightState& s, const BassetHistory* history = nullptr) const;
+  // The rate is the specialisation of rate_with() for the model's effect
+  // set, chosen once in the constructor: an effect that is off is no branch
+  // and no work.
+  FlightRate rate(double t, const FlightState& s, const BassetHistory* history = nullptr) const {
+    ++evaluations_;
+    return (this->*rate_with_effects_)(t, s, history);
+  }
 
   // Drag response time tau_p (s) at this state: the drag acceleration
   // linearised as (u_f - u_p)/tau_p, tau_p = (rho_s + C_M' rho) V /
@@ -190,7 +196,14 @@ class FlightModel {
   double a2_over_nu_ = 0.0;      // a^2/nu (s): Re_w = |omega_r| a^2/nu
   double stokes_time_ = 0.0;     // s
   double settling_velocity_ = 0.0;
-  bool need_center_ = false, need_shear_ = false;
+  // rate() for one effect set: bit k of kMask is effect k of kEffectBits
+  // (flight_model.cpp).
+  template <unsigned kMask>
+  FlightRate rate_with(double t, const FlightState& s, const BassetHistory* history) const;
+  using RateFunction = FlightRate (FlightModel::*)(double, const FlightState&,
+                                                   const BassetHistory*) const;
+  static RateFunction rate_function_for(const Effects& effects);
+  RateFunction rate_with_effects_ = nullptr;
   mutable std::uint64_t evaluations_ = 0;
 };
 
