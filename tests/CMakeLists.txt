@@ -157,3 +157,21 @@ if(SALTBED_BUILD_CLI)
                             -P ${CMAKE_CURRENT_SOURCE_DIR}/seeded/seeded_outputs.cmake
                     COMMENT "Rewriting tests/seeded/seeded_outputs.sha256" VERBATIM)
 endif()
+
+# The scipy peer (bench/peer_scipy.py) against the binary where the physics
+# can be compared exactly. Only where Debian's python3 has numpy and scipy
+# (./setup.sh peer installs them; the test suite never does).
+if(SALTBED_BUILD_CLI)
+  find_program(SALTBED_PEER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(SALTBED_PEER_PYTHON)
+    execute_process(COMMAND ${SALTBED_PEER_PYTHON} -c "import numpy, scipy.integrate"
+                    RESULT_VARIABLE peer_python_missing OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(SALTBED_PEER_PYTHON AND peer_python_missing EQUAL 0)
+    add_test(NAME peer_physics
+             COMMAND ${SALTBED_PEER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/peer/check_peer_physics.py
+                     $<TARGET_FILE:saltbed>)
+  else()
+    message(STATUS "peer_physics test skipped: /usr/bin/python3 with numpy and scipy not found")
+  endif()
+endif()
