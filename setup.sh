@@ -4,6 +4,8 @@
 #   ./setup.sh run    runs the main job on the default scene
 #   ./setup.sh test   runs the test suite (what .ci/run calls)
 #   ./setup.sh build  only builds
+#   ./setup.sh peer   also installs deps/benchmark-packages.txt (python3-scipy)
+#                     and compares saltbed with its scipy peer (bench/compare_peer.py)
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -12,9 +14,10 @@ mode="${1:-build}"
 build_dir="${SALTBED_BUILD_DIR:-build}"
 jobs="$(nproc 2>/dev/null || echo 2)"
 
+# Installs the missing packages of a list (default deps/debian-packages.txt).
 install_packages() {
-  local wanted missing=()
-  mapfile -t wanted < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' deps/debian-packages.txt)
+  local list="${1:-deps/debian-packages.txt}" wanted missing=()
+  mapfile -t wanted < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$list")
   for package in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$package")
@@ -53,8 +56,18 @@ case "$mode" in
     build
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
     ;;
+  peer)
+    # Only this mode installs the benchmark's Python packages (scipy): the
+    # main job and the tests do not need them.
+    install_packages
+    install_packages deps/benchmark-packages.txt
+    build
+    /usr/bin/python3 tests/peer/check_peer_physics.py "$build_dir/saltbed"
+    /usr/bin/python3 bench/compare_peer.py --saltbed "$build_dir/saltbed" \
+      --out "$build_dir/runs/peer"
+    ;;
   *)
-    echo "usage: ./setup.sh [build|run|test]" >&2
+    echo "usage: ./setup.sh [build|run|test|peer]" >&2
     exit 2
     ;;
 esac
