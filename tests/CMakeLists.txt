@@ -134,6 +134,9 @@ if(SALTBED_BUILD_VIEWER)
              -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cli_work
              -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes -DXVFB_RUN=${SALTBED_XVFB_RUN}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_cli_test.cmake)
+    # `xvfb-run -a` picks a free display number by looking, so two started
+    # at once can pick the same one: ctest runs them one at a time.
+    set_tests_properties(viewer_gl_window_under_xvfb viewer_cli PROPERTIES RESOURCE_LOCK xvfb)
   endif()
 endif()
 

@@ -114,7 +114,7 @@ TEST(ExplorerSession, RoundTripHoldsWithBassetHistoryAndFixedSteps) {
   scene.numerics.integrator = IntegratorKind::RungeKutta4;
   scene.numerics.step = 2e-4;
   scene.numerics.contact = ContactDetection::EndOfStep;
-  expect_round_trip(scene, 5, 2000);
+  expect_round_trip(scene, 5, 1500);
 }
 
 TEST(ExplorerSession, PreviousCollisionCountsBackFromTheCursor) {

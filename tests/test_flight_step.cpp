@@ -100,7 +100,7 @@ TEST(FlightStep, BoundsHoldThePathAndAreCloseToIt) {
     EXPECT_LE(p.x(), box.x_max);
     EXPECT_GE(p.y(), box.y_min);
     EXPECT_LE(p.y(), box.y_max);
-    EXPECT_EQ(box.distance_to(p), 0.0);
+    EXPECT_EQ(box.squared_distance_to(p), 0.0);
     x_lo = std::min(x_lo, p.x());
     x_hi = std::max(x_hi, p.x());
     y_lo = std::min(y_lo, p.y());
@@ -110,7 +110,7 @@ TEST(FlightStep, BoundsHoldThePathAndAreCloseToIt) {
   EXPECT_EQ(range_lo, box.x_min);
   EXPECT_EQ(range_hi, box.x_max);
   // A point outside: the distance is to the nearest side or corner.
-  EXPECT_NEAR(box.distance_to({box.x_max + 3.0, box.y_max + 4.0}), 5.0, 1e-12);
+  EXPECT_NEAR(box.squared_distance_to({box.x_max + 3.0, box.y_max + 4.0}), 25.0, 1e-12);
 
   // A ballistic arc over a short step: the hull hugs the arc.
   const Quintic bx{{0.0, 1.0, 0.0, 0.0, 0.0, 0.0}};

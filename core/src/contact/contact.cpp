@@ -100,7 +100,8 @@ std::optional<Contact> first_contact(const Path& path, double grain_radius,
     const double reach = grain_radius + sphere.r;
     // Out of reach of the whole stretch, touching tolerance included
     // (sqrt(1 + tol) <= 1 + tol): the gap stays above it, nothing to search.
-    if (box.distance_to({sphere.x, sphere.y}) > reach * (1.0 + options.touching_tolerance)) {
+    const double reach_with_touching = reach * (1.0 + options.touching_tolerance);
+    if (box.squared_distance_to({sphere.x, sphere.y}) > reach_with_touching * reach_with_touching) {
       continue;
     }
     const SphereSearch search(path, sphere, reach, min_interval, options);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "saltbed/error.hpp"
+#include "saltbed/flight/flight_step.hpp"
 
 namespace saltbed {
 
@@ -39,6 +41,52 @@ FlightStep make_step(double t0, double t1, const FlightState& s0, const FlightRa
   return {t0, t1, s0, s1, r0, r1};
 }
 
+// Where a trial step should end instead: the first switch level of the
+// model (a kink of the flow under a force's sample) that its dense output
+// crosses. Cut there, no step straddles a kink, and each step integrates an
+// analytic right-hand side: the fixed-step methods keep their order and the
+// adaptive one its error estimate.
+std::optional<double> switch_cut(const FlightModel& model, const FlightStep& trial) {
+  if (model.switch_levels().empty()) return std::nullopt;
+  const std::optional<double> t = StepPath(trial).first_crossing(model.switch_levels(),
+                                                                 model.switch_skip());
+  if (!t || !(*t > trial.t0) || !(*t < trial.t1)) return std::nullopt;
+  return t;
+}
+
+// The flow branches one step is evaluated on (none when the flow has no
+// switch levels), and the step's start rate on them: the rate passed in,
+// or, after a step that ended on a switch level, the rate on the branches
+// beyond it.
+struct LockedStart {
+  FlowLock lock;
+  bool locked = false;
+  FlightRate rate;
+  const FlowLock* get() const { return locked ? &lock : nullptr; }
+};
+
+LockedStart locked_start(const FlightModel& model, double t, const FlightState& s,
+                         const FlightRate& r, bool after_switch, const BassetHistory* history) {
+  LockedStart start{{}, !model.switch_levels().empty(), r};
+  if (start.locked) {
+    start.lock = model.lock_at(s);
+    if (after_switch) start.rate = model.rate(t, s, history, &start.lock);
+  }
+  return start;
+}
+
+// A fixed step of at most max_dt, cut at the first switch it crosses.
+template <class Step>
+FlightStep fixed_step_to_switch(const FlightModel& model, double t, double dt, double max_dt,
+                                std::uint64_t& cuts, bool& cut_here, const Step& take) {
+  const FlightStep trial = take(std::min(dt, max_dt));
+  const std::optional<double> cut = switch_cut(model, trial);
+  cut_here = cut.has_value();
+  if (!cut) return trial;
+  ++cuts;
+  return take(*cut - t);
+}
+
 // Explicit Euler: the paper's "iterative scheme", first order.
 class ExplicitEuler final : public FlightIntegrator {
  public:
@@ -47,11 +95,15 @@ class ExplicitEuler final : public FlightIntegrator {
     return std::make_unique<ExplicitEuler>(*this);
   }
   double next_step() const override { return dt_; }
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
                      const BassetHistory* history) override {
-    const double h = std::min(dt_, max_dt);
-    const FlightState s1 = unpack(pack(s) + h * pack(r));
-    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
+    const FlightRate& r = start.rate;
+    const FlowLock* lock = start.get();
+    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
+      const FlightState s1 = unpack(pack(s) + h * pack(r));
+      return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
+    });
   }
 
  private:
@@ -67,16 +119,20 @@ class RungeKutta4 final : public FlightIntegrator {
     return std::make_unique<RungeKutta4>(*this);
   }
   double next_step() const override { return dt_; }
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
                      const BassetHistory* history) override {
-    const double h = std::min(dt_, max_dt);
+    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
+    const FlightRate& r = start.rate;
+    const FlowLock* lock = start.get();
     const Vector5 y = pack(s);
     const Vector5 k1 = pack(r);
-    const Vector5 k2 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k1), history));
-    const Vector5 k3 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k2), history));
-    const Vector5 k4 = pack(model_.rate(t + h, unpack(y + h * k3), history));
-    const FlightState s1 = unpack(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
-    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
+      const Vector5 k2 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k1), history, lock));
+      const Vector5 k3 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k2), history, lock));
+      const Vector5 k4 = pack(model_.rate(t + h, unpack(y + h * k3), history, lock));
+      const FlightState s1 = unpack(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
+      return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
+    });
   }
 
  private:
@@ -95,11 +151,22 @@ class ExponentialEuler final : public FlightIntegrator {
     return std::make_unique<ExponentialEuler>(*this);
   }
   double next_step() const override { return dt_; }
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
                      const BassetHistory* history) override {
-    const double h = std::min(dt_, max_dt);
+    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
+    const FlightRate& r = start.rate;
+    const FlowLock* lock = start.get();
     const double tau = model_.response_time(s);
     const Eigen::Vector2d u_f = model_.fluid_velocity(s.position);
+    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
+      return exponential_step(t, h, s, r, tau, u_f, history, lock);
+    });
+  }
+
+ private:
+  FlightStep exponential_step(double t, double h, const FlightState& s, const FlightRate& r,
+                              double tau, const Eigen::Vector2d& u_f,
+                              const BassetHistory* history, const FlowLock* lock) const {
     FlightState s1 = s;
     if (!std::isfinite(tau) || h < kLinearLimit * tau) {
       // No drag, or a step so short that the exponential is linear.
@@ -116,10 +183,9 @@ class ExponentialEuler final : public FlightIntegrator {
       s1.position = s.position + target * h + (s.velocity - target) * tau * relax;
     }
     s1.omega = s.omega + h * r.spin_rate;
-    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history));
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
   }
 
- private:
   // Below this h / tau_p the exponential step is replaced by its Taylor
   // limit, where 1 - e^{-h/tau} would lose digits to cancellation.
   static constexpr double kLinearLimit = 1e-8;
@@ -146,8 +212,11 @@ class DormandPrince final : public FlightIntegrator {
   }
   double next_step() const override { return h_; }
 
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r, double max_dt,
+  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
                      const BassetHistory* history) override {
+    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
+    const FlightRate& r = start.rate;
+    const FlowLock* lock = start.get();
     static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
     static constexpr double a21 = 1.0 / 5;
     static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -164,21 +233,22 @@ class DormandPrince final : public FlightIntegrator {
 
     const Vector5 y = pack(s);
     const Vector5 k1 = pack(r);
+    bool cut_at_switch = false;
     for (unsigned attempt = 0; attempt < kMaxRejections; ++attempt) {
       const double h = std::min(h_, max_dt);
-      const Vector5 k2 = pack(model_.rate(t + c2 * h, unpack(y + h * a21 * k1), history));
+      const Vector5 k2 = pack(model_.rate(t + c2 * h, unpack(y + h * a21 * k1), history, lock));
       const Vector5 k3 =
-          pack(model_.rate(t + c3 * h, unpack(y + h * (a31 * k1 + a32 * k2)), history));
+          pack(model_.rate(t + c3 * h, unpack(y + h * (a31 * k1 + a32 * k2)), history, lock));
       const Vector5 k4 = pack(
-          model_.rate(t + c4 * h, unpack(y + h * (a41 * k1 + a42 * k2 + a43 * k3)), history));
+          model_.rate(t + c4 * h, unpack(y + h * (a41 * k1 + a42 * k2 + a43 * k3)), history, lock));
       const Vector5 k5 = pack(model_.rate(
-          t + c5 * h, unpack(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4)), history));
+          t + c5 * h, unpack(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4)), history, lock));
       const Vector5 k6 = pack(model_.rate(
           t + h, unpack(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5)),
-          history));
+          history, lock));
       const Vector5 y1 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
       const FlightState s1 = unpack(y1);
-      const FlightRate r1 = model_.rate(t + h, s1, history);
+      const FlightRate r1 = model_.rate(t + h, s1, history, lock);
       const Vector5 k7 = pack(r1);
       const Vector5 error = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
       // Absolute tolerance on the state in units of D, u* and u*/D, and
@@ -186,6 +256,20 @@ class DormandPrince final : public FlightIntegrator {
       Vector5 allowed = tolerance_ * scale_;
       allowed.segment<2>(2) += tolerance_ * y1.segment<2>(2).cwiseAbs();
       const double norm = std::sqrt((error.cwiseQuotient(allowed)).squaredNorm() / 5.0);
+      // A trial that crosses a switch level is taken again to end on it,
+      // once per step: no rejection, and nothing taught to the controller
+      // (the cut step is shorter than h_). Only a trial whose error is
+      // within kSwitchTrustNorm of the tolerance places the crossing well
+      // enough; a worse one is rejected as usual and shrinks.
+      if (!cut_at_switch && norm <= kSwitchTrustNorm) {
+        if (const std::optional<double> cut =
+                switch_cut(model_, make_step(t, t + h, s, r, s1, r1))) {
+          cut_at_switch = true;
+          max_dt = *cut - t;
+          ++switch_cuts_;
+          continue;
+        }
+      }
       if (!std::isfinite(norm)) {
         throw LimitError("Dormand-Prince: the error estimate is not finite at t = " +
                          std::to_string(t) + " s (step " + std::to_string(h) + " s)");
@@ -198,6 +282,7 @@ class DormandPrince final : public FlightIntegrator {
       if (norm <= 1.0) {
         // A step cut short by max_dt does not teach the controller.
         if (h == h_ || factor < 1.0) h_ = h * factor;
+        after_switch_ = cut_at_switch;
         return make_step(t, t + h, s, r, s1, r1);
       }
       ++rejected_;
@@ -216,6 +301,11 @@ class DormandPrince final : public FlightIntegrator {
   // adapts within a few steps.
   static constexpr double kInitialStepFraction = 0.01;
   static constexpr double kSafety = 0.9;
+  // Error norm (in tolerances) up to which a trial's dense output is
+  // trusted to place a switch crossing: its position error is then below
+  // 1e3 tolerances (1e-4 D at the default 1e-7), and the step cut there
+  // lands that close to the kink; the next step finds any remainder.
+  static constexpr double kSwitchTrustNorm = 1e3;
   static constexpr double kMinShrink = 0.2;
   static constexpr double kMaxGrowth = 5.0;
   // Bounds: rejections in a row, and the smallest step relative to the

@@ -114,6 +114,59 @@ double StepPath::max_acceleration(double t0, double t1) const {
   return std::sqrt(squared) / (h_ * h_);
 }
 
+std::optional<double> StepPath::first_crossing(std::span<const double> levels,
+                                              double skip) const {
+  if (!(h_ > 0.0)) return std::nullopt;
+  const double y0 = step_.start.position.y();
+  const auto y_at = [this](double s) {
+    double y = coefficients_(1, 5);
+    for (int k = 4; k >= 0; --k) y = y * s + coefficients_(1, k);
+    return y;
+  };
+  constexpr int kSamples = 8;
+  double earliest = 2.0;  // in s; > 1: none
+  for (double level : levels) {
+    if (level < box_.y_min || level > box_.y_max || std::abs(level - y0) <= skip) continue;
+    const bool above = y0 > level;
+    double lo = 0.0;
+    double hi = -1.0;
+    for (int k = 1; k <= kSamples && static_cast<double>(k - 1) / kSamples < earliest; ++k) {
+      const double s = static_cast<double>(k) / kSamples;
+      if ((y_at(s) > level) != above) {
+        lo = static_cast<double>(k - 1) / kSamples;
+        hi = s;
+        break;
+      }
+    }
+    if (hi < 0.0 || lo >= earliest) continue;
+    // Regula falsi with the Illinois halving (Dowell & Jarratt 1971) keeps
+    // y(lo) on the start's side and y(hi) across; a bisection step every
+    // fourth iteration bounds the bracket's shrink (at most 200 steps).
+    double f_lo = y_at(lo) - level;
+    double f_hi = y_at(hi) - level;
+    int side = 0;
+    for (int i = 0; i < 200 && hi - lo > kCrossingBracket; ++i) {
+      double mid = (i % 4 == 3) ? 0.5 * (lo + hi) : (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+      if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+      const double f_mid = y_at(mid) - level;
+      if ((f_mid > 0.0) == (f_lo > 0.0) && f_mid != 0.0) {
+        lo = mid;
+        f_lo = f_mid;
+        if (side == -1) f_hi *= 0.5;
+        side = -1;
+      } else {
+        hi = mid;
+        f_hi = f_mid;
+        if (side == 1) f_lo *= 0.5;
+        side = 1;
+      }
+    }
+    earliest = std::min(earliest, hi);
+  }
+  if (earliest > 1.0) return std::nullopt;
+  return step_.t0 + earliest * h_;
+}
+
 double StepPath::omega(double t) const {
   if (!(h_ > 0.0)) return step_.start.omega;
   const double s = (t - step_.t0) / h_;

@@ -1,5 +1,6 @@
 #include "saltbed/forces/flight_model.hpp"
 
+#include <algorithm>
 #include <array>
 #include <boost/math/tools/roots.hpp>
 #include <charconv>
@@ -115,6 +116,18 @@ FlightModel::FlightModel(const FlightParameters& parameters)
   a2_over_nu_ = a * a / nu_;
   stokes_time_ = 1.0 / drag_rate_;
   rate_with_effects_ = rate_function_for(effects_);
+  const bool samples_centre = effects_.drag || effects_.added_mass || effects_.magnus ||
+                              effects_.rotation || effects_.basset;
+  for (double kink : flow_.kinks()) {
+    if (samples_centre) switch_levels_.push_back(kink);
+    if (effects_.lift) {
+      switch_levels_.push_back(kink - radius_);  // the top sample reaches the kink
+      switch_levels_.push_back(kink + radius_);  // the bottom sample does
+    }
+  }
+  std::sort(switch_levels_.begin(), switch_levels_.end());
+  switch_levels_.erase(std::unique(switch_levels_.begin(), switch_levels_.end()),
+                       switch_levels_.end());
 
   // Settling: W(w) = submerged weight - Stokes drag * (C_D Re/24)(Re(w)).
   // C_D Re/24 >= 1 for all three laws, so the root lies in (0, w_Stokes].
@@ -180,8 +193,8 @@ enum EffectBit : unsigned {
 };
 
 template <unsigned kMask>
-FlightRate FlightModel::rate_with(double t, const FlightState& s,
-                                  const BassetHistory* history) const {
+FlightRate FlightModel::rate_with(double t, const FlightState& s, const BassetHistory* history,
+                                  const FlowLock* lock) const {
   constexpr bool drag = (kMask & kDragBit) != 0;
   constexpr bool lift = (kMask & kLiftBit) != 0;
   constexpr bool added_mass = (kMask & kAddedMassBit) != 0;
@@ -198,11 +211,15 @@ FlightRate FlightModel::rate_with(double t, const FlightState& s,
   const double up = s.velocity.x();
   const double vp = s.velocity.y();
   FlowSample center;
-  if constexpr (need_center) center = flow_.sample(y);
+  if constexpr (need_center) center = lock ? flow_.sample(y, lock->centre) : flow_.sample(y);
   const Eigen::Vector2d u_r(center.velocity - up, -vp);
   if constexpr (drag) acc += drag_term(u_r);
   if constexpr (lift) {
-    acc.y() += lift_term(flow_.velocity(y + radius_), flow_.velocity(y - radius_), up);
+    const double top = lock ? flow_.sample(y + radius_, lock->top).velocity
+                            : flow_.velocity(y + radius_);
+    const double bottom = lock ? flow_.sample(y - radius_, lock->bottom).velocity
+                               : flow_.velocity(y - radius_);
+    acc.y() += lift_term(top, bottom, up);
   }
   if constexpr (added_mass) acc.x() += added_mass_term(vp, center.shear);
   if constexpr (magnus || rotation) {
@@ -234,6 +251,12 @@ FlightModel::RateFunction FlightModel::rate_function_for(const Effects& effects)
         return std::array<RateFunction, sizeof...(kMasks)>{&FlightModel::rate_with<kMasks>...};
       }(std::make_integer_sequence<unsigned, kEffectSets>{});
   return kTable[effect_mask(effects)];
+}
+
+FlowLock FlightModel::lock_at(const FlightState& s) const {
+  const double ahead = std::copysign(switch_skip(), s.velocity.y()) * (s.velocity.y() != 0.0);
+  const double y = s.position.y() + ahead;
+  return {flow_.branch(y), flow_.branch(y + radius_), flow_.branch(y - radius_)};
 }
 
 double FlightModel::response_time(const FlightState& s) const {

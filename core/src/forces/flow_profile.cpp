@@ -40,6 +40,19 @@ double viscous_log_join(double kappa, double intercept) {
   return 0.5 * (lo + hi);
 }
 
+// The heights z (m) in (lo, hi) where g z = a ln(z / z_r), by bisection to
+// the last bit (200 halvings bound it); h(z) = a ln(z/z_r) - g z is concave,
+// so each of (lo, a/g) and (a/g, hi) holds at most one root.
+double viscous_log_crossing(double a, double inv_z_r, double g, double lo, double hi) {
+  const auto h = [&](double z) { return a * std::log(z * inv_z_r) - g * z; };
+  const bool rising = h(lo) < h(hi);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    ((h(mid) < 0.0) == rising ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 double FlowProfile::roughness_function(double ks_plus, double von_karman) {
@@ -100,6 +113,50 @@ FlowProfile::FlowProfile(double shear_velocity, double roughness_height, double 
       min_join_ = true;
       break;
   }
+  // The kinks, as elevations. Smooth: u = g z starts at the zero plane and
+  // meets the log law at z_join. Rough and transitional: u = 0 up to the
+  // log law's zero z_r; transitional also switches to the viscous branch
+  // where g z < a ln(z/z_r), between the two roots of that concave
+  // difference when its maximum (at z = a/g) is positive.
+  const double z_r = 1.0 / inv_z_r_;
+  auto add = [&](double z) { kinks_[kink_count_++] = y0_ + z; };
+  if (regime_ == WallLaw::Smooth) {
+    add(0.0);
+    add(z_join_);
+  } else {
+    add(z_r);
+    const double z_peak = a_ / g_;
+    if (min_join_ && z_peak > z_r && a_ * std::log(z_peak * inv_z_r_) - g_ * z_peak > 0.0) {
+      double z_high = 2.0 * z_peak;
+      while (a_ * std::log(z_high * inv_z_r_) - g_ * z_high > 0.0) z_high *= 2.0;
+      add(viscous_log_crossing(a_, inv_z_r_, g_, z_r, z_peak));
+      add(viscous_log_crossing(a_, inv_z_r_, g_, z_peak, z_high));
+    }
+  }
+}
+
+FlowBranch FlowProfile::branch(double y) const {
+  const double z = y - y0_;
+  if (!(z > 0.0)) return FlowBranch::Still;
+  if (z < z_join_) return FlowBranch::Viscous;
+  const double u_log = a_ * std::log(z * inv_z_r_);
+  if (min_join_ && g_ * z < u_log) return FlowBranch::Viscous;
+  if (!(u_log > 0.0)) return FlowBranch::Still;
+  return FlowBranch::Log;
+}
+
+FlowSample FlowProfile::sample(double y, FlowBranch branch) const {
+  const double z = y - y0_;
+  switch (branch) {
+    case FlowBranch::Still:
+      return {};
+    case FlowBranch::Viscous:
+      return {g_ * z, g_};
+    case FlowBranch::Log:
+      if (!(z > 0.0)) return {};
+      return {a_ * std::log(z * inv_z_r_), a_ / z};
+  }
+  return {};
 }
 
 FlowSample FlowProfile::sample(double y) const {

@@ -20,12 +20,13 @@ struct PathBox {
   double y_min = -std::numeric_limits<double>::infinity();
   double y_max = std::numeric_limits<double>::infinity();
 
-  // Distance from `point` to the box (0 inside): a lower bound on the
-  // distance from it to every point of the stretch.
-  double distance_to(const Eigen::Vector2d& point) const {
+  // Squared distance from `point` to the box (0 inside): a lower bound on
+  // the squared distance from it to every point of the stretch. Squared,
+  // because the searches compare it with a squared reach (no hypot).
+  double squared_distance_to(const Eigen::Vector2d& point) const {
     const double dx = std::max({x_min - point.x(), 0.0, point.x() - x_max});
     const double dy = std::max({y_min - point.y(), 0.0, point.y() - y_max});
-    return std::hypot(dx, dy);
+    return dx * dx + dy * dy;
   }
 };
 

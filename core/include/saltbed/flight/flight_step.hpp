@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+#include <span>
 #include <utility>
 
 #include "saltbed/contact/path.hpp"
@@ -50,6 +52,16 @@ class StepPath final : public Path {
   // path close to a straight line the Bernstein hull is close to the true
   // range.
   std::pair<double, double> x_range() const { return {box_.x_min, box_.x_max}; }
+  // The earliest time in (t0, t1] at which the centre's elevation crosses
+  // one of `levels` (m), passing over the levels within `skip` (m) of the
+  // start (the step begins on them). The time returned is the far end of a
+  // bracket of the crossing no wider than kCrossingBracket of the step, so
+  // that a step cut there ends on the far side. A level touched and left
+  // again between two of eight samples of the step is not seen: the step
+  // then straddles it, which costs accuracy, not correctness.
+  std::optional<double> first_crossing(std::span<const double> levels, double skip) const;
+  static constexpr double kCrossingBracket = 1e-12;
+
   // The highest centre elevation over the step and when it is reached.
   double highest_y(double* when = nullptr) const;
 

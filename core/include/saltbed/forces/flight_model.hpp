@@ -64,6 +64,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "saltbed/forces/basset.hpp"
 #include "saltbed/forces/flow_parameters.hpp"
@@ -83,6 +85,14 @@ struct FlightRate {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();      // m/s
   Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  // m/s^2
   double spin_rate = 0;                                    // rad/s^2
+};
+
+// The flow branches of one integrator step (FlowProfile::branch) at the
+// three points the forces sample: the centre, the top and the bottom.
+struct FlowLock {
+  FlowBranch centre = FlowBranch::Still;
+  FlowBranch top = FlowBranch::Still;
+  FlowBranch bottom = FlowBranch::Still;
 };
 
 // Rotational Reynolds number where the torque law switches from Stokes to
@@ -122,10 +132,16 @@ class FlightModel {
   // The rate is the specialisation of rate_with() for the model's effect
   // set, chosen once in the constructor: an effect that is off is no branch
   // and no work.
-  FlightRate rate(double t, const FlightState& s, const BassetHistory* history = nullptr) const {
+  // With a lock, the flow is sampled on its branches (one step's stages).
+  FlightRate rate(double t, const FlightState& s, const BassetHistory* history = nullptr,
+                  const FlowLock* lock = nullptr) const {
     ++evaluations_;
-    return (this->*rate_with_effects_)(t, s, history);
+    return (this->*rate_with_effects_)(t, s, history, lock);
   }
+  // The branches a step from `s` is evaluated on: those just beyond s in
+  // the direction of its vertical motion (switch_skip() ahead), so that a
+  // step that starts on a kink takes the side it moves into.
+  FlowLock lock_at(const FlightState& s) const;
 
   // Drag response time tau_p (s) at this state: the drag acceleration
   // linearised as (u_f - u_p)/tau_p, tau_p = (rho_s + C_M' rho) V /
@@ -142,6 +158,20 @@ class FlightModel {
   // root of (rho_s - rho) V g = 3 pi mu D (C_D Re/24) w (TOMS 748).
   double settling_velocity() const { return settling_velocity_; }
   const Effects& effects() const { return effects_; }
+  // The centre elevations y (m, ascending) where the rate is not smooth: a
+  // kink of the flow (FlowProfile::kinks()) under a point where the forces
+  // sample it (the centre for drag, added mass, Magnus, rotation and Basset;
+  // the top and bottom, y -+ D/2 from the kink, for lift). The integrators
+  // end a step on the first one it crosses (StepPath::first_crossing).
+  std::span<const double> switch_levels() const { return switch_levels_; }
+  // A step that starts within this distance (m) of a switch level is taken
+  // as starting on it: kSwitchSkipRatio D.
+  double switch_skip() const { return kSwitchSkipRatio * diameter_; }
+  // 1e-6: the landing of a cut step is placed to a bracket of 1e-12 of the
+  // step, but the step integrated to it ends within its local error (about
+  // the tolerance, 1e-7 D by default) of the dense output's crossing; a
+  // straddle of 1e-6 D changes the step's error by far less than that.
+  static constexpr double kSwitchSkipRatio = 1e-6;
   std::uint64_t evaluations() const { return evaluations_; }
 
   // A Basset history for this grain and fluid, window = the Stokes response
@@ -199,11 +229,13 @@ class FlightModel {
   // rate() for one effect set: bit k of kMask is effect k of kEffectBits
   // (flight_model.cpp).
   template <unsigned kMask>
-  FlightRate rate_with(double t, const FlightState& s, const BassetHistory* history) const;
+  FlightRate rate_with(double t, const FlightState& s, const BassetHistory* history,
+                       const FlowLock* lock) const;
   using RateFunction = FlightRate (FlightModel::*)(double, const FlightState&,
-                                                   const BassetHistory*) const;
+                                                   const BassetHistory*, const FlowLock*) const;
   static RateFunction rate_function_for(const Effects& effects);
   RateFunction rate_with_effects_ = nullptr;
+  std::vector<double> switch_levels_;  // y (m), ascending
   mutable std::uint64_t evaluations_ = 0;
 };
 

@@ -35,6 +35,9 @@
 //   Automatic:    Smooth for k_s+ < 5, Rough for k_s+ > 70, Transitional
 //                 between.
 
+#include <array>
+#include <span>
+
 #include "saltbed/forces/flow_parameters.hpp"
 
 namespace saltbed {
@@ -46,6 +49,10 @@ inline constexpr double kSmoothWallIntercept = 5.5;
 // law (dimensionless): Nikuradse's limits as quoted in scene.hpp.
 inline constexpr double kSmoothRoughnessReynolds = 5.0;
 inline constexpr double kRoughRoughnessReynolds = 70.0;
+
+// The piece of the law of the wall that holds at a height: the fluid at
+// rest, the viscous sublayer u = g z, or the log law u = a ln(z / z_r).
+enum class FlowBranch : unsigned char { Still, Viscous, Log };
 
 // u and du/dy at one height, sharing the work.
 struct FlowSample {
@@ -76,6 +83,14 @@ class FlowProfile {
   double velocity(double y) const { return sample(y).velocity; }  // m/s
   double shear(double y) const { return sample(y).shear; }        // 1/s
   FlowSample sample(double y) const;
+  // The branch sample(y) uses at y, and the sample of a given branch,
+  // continued past its ends (the log law stays at rest where z <= 0). One
+  // integrator step evaluates every stage on the branches of its start, so
+  // that it sees an analytic right-hand side; it is cut where the path
+  // reaches a kink (kinks()), and the next step takes the branches there.
+  // Within a branch both give sample(y) to the bit.
+  FlowBranch branch(double y) const;
+  FlowSample sample(double y, FlowBranch branch) const;
 
   double kinematic_viscosity() const { return nu_; }    // m^2/s
   double shear_velocity() const { return u_star_; }     // m/s
@@ -85,6 +100,12 @@ class FlowProfile {
   double roughness_reynolds() const { return u_star_ * k_s_ / nu_; }  // k_s+
   // The branch in use: Smooth, Transitional or Rough (never Automatic).
   WallLaw regime() const { return regime_; }
+  // The elevations y (m, paper frame) where u(y) or u'(y) is not smooth:
+  // where the fluid starts to move (the zero plane for the smooth law, the
+  // log law's zero z_r above it otherwise) and where the viscous and log
+  // branches meet. Between two of them u is analytic; the integrators end
+  // their steps on them so that no step straddles a kink.
+  std::span<const double> kinks() const { return {kinks_.data(), kink_count_}; }
   // Roughness function dB(k_s+) of the transitional branch (dimensionless).
   static double roughness_function(double ks_plus, double von_karman);
 
@@ -102,6 +123,8 @@ class FlowProfile {
   double g_ = 0.0;        // 1/s
   double z_join_ = 0.0;   // m: below it the viscous branch (0 = none)
   bool min_join_ = false;  // transitional: u = min(viscous, log) everywhere
+  std::array<double, 3> kinks_{};  // y (m), ascending
+  std::size_t kink_count_ = 0;
 };
 
 }  // namespace saltbed
