@@ -212,6 +212,9 @@ class DormandPrince final : public FlightIntegrator {
   }
   double next_step() const override { return h_; }
 
+  // About 80 lines: the tableau, the six stages, the error norm, the cut at
+  // a switch level and the step-size control are one attempt loop, kept in
+  // one place so that it reads against Hairer et al.'s listing.
   FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
                      const BassetHistory* history) override {
     const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
