@@ -34,8 +34,8 @@ Physics, the same as saltbed's default scene:
 
 Numerics: solve_ivp(method="RK45"), the same Dormand-Prince 5(4) pair as
 saltbed, on the state (x/D, y/D, u/u*, v/u*, omega D/u*) with x taken from the
-hop's start: atol = 1e-7 on every component and rtol = 1e-7 on the two
-velocities, as saltbed's error norm (core/src/flight/flight_integrator.cpp);
+hop's start: atol = TOL (numerics.tolerance, 1e-5) on every component and
+rtol = TOL on the two velocities, as saltbed's error norm (core/src/flight/flight_integrator.cpp);
 scipy's smallest rtol (100 eps) on the others. The first step after an
 impact is 0.01 D/u*, as saltbed's restart. Contacts are terminal events,
 one per bed sphere within reach of the grain's next 4 D of flight: the gap
@@ -107,7 +107,7 @@ GAMMA = 1.0             # collision.gamma
 C_L = 0.2               # forces.lift_coefficient
 C_M = 0.5               # forces.added_mass_coefficient
 G = 9.81                # forces.gravity (m/s^2)
-TOL = 1.0e-7            # numerics.tolerance
+TOL = 1.0e-5            # numerics.tolerance
 MAX_HOP_DURATION = 10.0  # numerics.max_hop_duration (s)
 START = (3.0e-3, 0.05, 0.0, 0.0)  # run.start: height (m), vx, vy (m/s), omega (rad/s)
 

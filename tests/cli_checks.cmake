@@ -30,6 +30,20 @@ function(expect_match name regex text)
   endif()
 endfunction()
 
+# Two texts of the same double ("11.94115315841919" from a CSV's shortest
+# form and "11.941153158419191" from CMake's JSON, which prints 17 digits):
+# if() compares them as numbers.
+function(expect_same_number name actual expected)
+  if(NOT ("${actual}" LESS "${expected}" OR "${actual}" GREATER "${expected}")
+     AND "${actual}" MATCHES "^-?[0-9.]+([eE][-+]?[0-9]+)?$"
+     AND "${expected}" MATCHES "^-?[0-9.]+([eE][-+]?[0-9]+)?$")
+    return()
+  endif()
+  message(SEND_ERROR "${name}: got '${actual}', expected the number '${expected}'")
+  math(EXPR failures "${failures} + 1")
+  set(failures ${failures} PARENT_SCOPE)
+endfunction()
+
 function(expect_equal name actual expected)
   if(NOT "${actual}" STREQUAL "${expected}")
     message(SEND_ERROR "${name}: got '${actual}', expected '${expected}'")

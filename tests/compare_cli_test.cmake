@@ -69,7 +69,7 @@ if(row_count GREATER 1)
   list(GET rows 1 kharlamov_row)
   string(REPLACE "," ";" kharlamov_fields "${kharlamov_row}")
   list(GET kharlamov_fields 3 compare_length)
-  expect_equal("kharlamov mean hop length" "${compare_length}" "${run_length}")
+  expect_same_number("kharlamov mean hop length" "${compare_length}" "${run_length}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/run/hops.csv"
                         "${WORK_DIR}/cmp/kharlamov/hops.csv" RESULT_VARIABLE differ)

@@ -101,12 +101,20 @@ void expect_round_trip(const Scene& scene, std::int64_t first, std::int64_t span
   EXPECT_TRUE(session.cursor().same_state(replay));
 }
 
+// A flow well above the threshold (T = 3), so that the grain flies on over
+// every span below instead of coming to rest in a pocket, as it may at T = 1.
+Scene saltating_scene() {
+  Scene scene = default_scene();
+  scene.flow.transport_stage = 3.0;
+  return scene;
+}
+
 TEST(ExplorerSession, SteppingForwardAndBackReturnsTheIdenticalState) {
-  expect_round_trip(default_scene(), 37, 3 * static_cast<std::int64_t>(kCheckpointSteps) + 11);
+  expect_round_trip(saltating_scene(), 37, 3 * static_cast<std::int64_t>(kCheckpointSteps) + 11);
 }
 
 TEST(ExplorerSession, RoundTripHoldsWithBassetHistoryAndFixedSteps) {
-  Scene scene = default_scene();
+  Scene scene = saltating_scene();
   scene.effects.basset = true;
   scene.effects.magnus = true;
   scene.effects.rotation = true;
@@ -114,7 +122,7 @@ TEST(ExplorerSession, RoundTripHoldsWithBassetHistoryAndFixedSteps) {
   scene.numerics.integrator = IntegratorKind::RungeKutta4;
   scene.numerics.step = 2e-4;
   scene.numerics.contact = ContactDetection::EndOfStep;
-  expect_round_trip(scene, 5, 1500);
+  expect_round_trip(scene, 5, 2000);
 }
 
 TEST(ExplorerSession, PreviousCollisionCountsBackFromTheCursor) {

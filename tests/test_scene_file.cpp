@@ -174,7 +174,7 @@ TEST(SceneFile, DefaultSceneLoads) {
   EXPECT_FALSE(scene.effects.rotation);
   EXPECT_FALSE(scene.effects.basset);
   EXPECT_EQ(scene.numerics.integrator, IntegratorKind::DormandPrince);
-  EXPECT_EQ(scene.numerics.tolerance, 1.0e-7);
+  EXPECT_EQ(scene.numerics.tolerance, 1.0e-5);
   EXPECT_EQ(scene.numerics.contact, ContactDetection::Located);
   EXPECT_EQ(scene.run.trajectories, 100u);
   EXPECT_EQ(scene.run.hops, 100u);

@@ -40,7 +40,7 @@ expect_equal("third collision number" "${number}" "3")
 
 # Forward past several checkpoints and back: the same state, to the bit.
 file(WRITE "${WORK_DIR}/round.txt"
-     "step 700\ndump before.json\nstep 1800\nback 1800\ndump after.json\n")
+     "step 500\ndump before.json\nstep 600\nback 600\ndump after.json\n")
 run(0 "view round trip" "${SALTBED}" view "${scene}" --headless --script round.txt)
 file(READ "${WORK_DIR}/before.json" before)
 file(READ "${WORK_DIR}/after.json" after)

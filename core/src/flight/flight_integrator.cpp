@@ -306,8 +306,9 @@ class DormandPrince final : public FlightIntegrator {
   static constexpr double kSafety = 0.9;
   // Error norm (in tolerances) up to which a trial's dense output is
   // trusted to place a switch crossing: its position error is then below
-  // 1e3 tolerances (1e-4 D at the default 1e-7), and the step cut there
-  // lands that close to the kink; the next step finds any remainder.
+  // 1e3 tolerances (1e-2 D at the default 1e-5, 1e-4 D at 1e-7), and the
+  // step cut there lands that close to the kink; the next step finds any
+  // remainder, on branches still locked, so the landing costs no accuracy.
   static constexpr double kSwitchTrustNorm = 1e3;
   static constexpr double kMinShrink = 0.2;
   static constexpr double kMaxGrowth = 5.0;

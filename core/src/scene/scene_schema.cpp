@@ -273,7 +273,7 @@ void add_forces_and_numerics(std::vector<SceneKey>& keys) {
                   .unit = "dimensionless", .range = Range::between(kOpen, 0.0, 0.1, kOpen),
                   .doc = "Dormand-Prince relative and absolute error per step, on the state "
                          "scaled by D and u*",
-                  .default_text = "1e-7", .real = SALTBED_MEMBER(double, numerics.tolerance)});
+                  .default_text = "1e-5", .real = SALTBED_MEMBER(double, numerics.tolerance)});
   keys.push_back({.path = "numerics.contact", .type = KeyType::Choice,
                   .quantity = "contact detection",
                   .doc = "contact detection: the root of the gap on each step's dense output, "

@@ -24,7 +24,7 @@ struct NumericsParameters {
   double step = 1.0e-4;
   // Dormand-Prince: relative and absolute error tolerance per step
   // (dimensionless, on the state scaled by D and u*), in (0, 0.1).
-  double tolerance = 1.0e-7;
+  double tolerance = 1.0e-5;
   ContactDetection contact = ContactDetection::Located;
   // Bounds (each reached bound ends the hop with a stated outcome):
   double max_hop_duration = 10.0;          // s: a longer flight is "suspended"

@@ -167,10 +167,12 @@ class FlightModel {
   // A step that starts within this distance (m) of a switch level is taken
   // as starting on it: kSwitchSkipRatio D.
   double switch_skip() const { return kSwitchSkipRatio * diameter_; }
-  // 1e-6: the landing of a cut step is placed to a bracket of 1e-12 of the
-  // step, but the step integrated to it ends within its local error (about
-  // the tolerance, 1e-7 D by default) of the dense output's crossing; a
-  // straddle of 1e-6 D changes the step's error by far less than that.
+  // 1e-6: a cut step ends within its local error (about the tolerance,
+  // 1e-5 D by default) of the dense output's crossing. Short of the level by
+  // more than the skip, the next step finds the rest and ends on it; within
+  // the skip, the step starts on the level and takes the branches beyond,
+  // so at most 1e-6 D is flown on a continued branch: far below the
+  // step's own error.
   static constexpr double kSwitchSkipRatio = 1e-6;
   std::uint64_t evaluations() const { return evaluations_; }
 
