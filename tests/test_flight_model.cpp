@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -331,6 +333,50 @@ TEST(FlightModel, FlowViscosityMustBeTheFluids) {
   FlightParameters p = flight_parameters(sand_scene());
   p.flow.kinematic_viscosity = 2.0 * p.fluid.kinematic_viscosity;
   EXPECT_THROW(FlightModel{p}, InputError);
+}
+
+// The switch levels: each kink of the flow at the centre (drag, added mass)
+// and D/2 below and above it for the lift's top and bottom samples; only
+// those of the effects that are on, ascending and unique. The lock a step
+// takes from a state on a level is the branch it moves into.
+TEST(FlightModel, SwitchLevelsFollowTheEffects) {
+  Scene scene = sand_scene();
+  const FlightModel model(flight_parameters(scene));
+  const FlowProfile& flow = model.flow();
+  const double r = 0.25e-3;
+  const auto levels = model.switch_levels();
+  EXPECT_TRUE(std::is_sorted(levels.begin(), levels.end()));
+  EXPECT_EQ(levels.size(), 3 * flow.kinks().size());
+  for (double kink : flow.kinks()) {
+    for (double level : {kink - r, kink, kink + r}) {
+      EXPECT_TRUE(std::any_of(levels.begin(), levels.end(),
+                              [&](double l) { return std::abs(l - level) < 1e-15; }))
+          << level;
+    }
+  }
+  scene.effects.lift = false;
+  EXPECT_EQ(FlightModel(flight_parameters(scene)).switch_levels().size(), flow.kinks().size());
+  scene.effects = none();
+  scene.effects.lift = true;
+  EXPECT_EQ(FlightModel(flight_parameters(scene)).switch_levels().size(),
+            2 * flow.kinks().size());
+  scene.effects = none();
+  EXPECT_TRUE(FlightModel(flight_parameters(scene)).switch_levels().empty());
+
+  // On a kink, moving up: the branch above; moving down: the branch below.
+  const double kink = flow.kinks()[0];
+  const FlightState up = state(kink, 0.0, 0.1, 0.0);
+  const FlightState down = state(kink, 0.0, -0.1, 0.0);
+  const double ahead = 10 * model.switch_skip();
+  EXPECT_EQ(model.lock_at(up).centre, flow.branch(kink + ahead));
+  EXPECT_EQ(model.lock_at(down).centre, flow.branch(kink - ahead));
+  // Off the kinks the locked rate is the rate to the bit.
+  const FlightState s = state(1.2e-3, 0.1, -0.05, 3.0);
+  const FlowLock lock = model.lock_at(s);
+  const FlightRate plain = model.rate(0.0, s);
+  const FlightRate locked = model.rate(0.0, s, nullptr, &lock);
+  EXPECT_EQ(plain.acceleration, locked.acceleration);
+  EXPECT_EQ(plain.spin_rate, locked.spin_rate);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "saltbed/flight/flight_step.hpp"
 
@@ -129,6 +130,33 @@ TEST(FlightStep, BoundsHoldThePathAndAreCloseToIt) {
   const double apex = 2.0 * 2.0 / (2 * 9.8);
   EXPECT_GE(over.bounds(0.0, 0.4).y_max, apex);
   EXPECT_LE(over.bounds(0.0, 0.4).y_max, apex * 1.25);
+}
+
+// The first crossing of a level by the centre's elevation: to 1e-12 of the
+// step on the far side, the earliest of several levels, none for a level
+// the start lies on (within the skip) or the path never reaches.
+TEST(FlightStep, FirstCrossingOfALevel) {
+  // y(t) = 2 t - 4.9 t^2 over [0, 0.4]: up to 0.204 at t = 0.204, then down.
+  const Quintic x{{0.0, 1.0, 0.0, 0.0, 0.0, 0.0}};
+  const Quintic y{{0.0, 2.0, -4.9, 0.0, 0.0, 0.0}};
+  const StepPath path(step_from(x, y, 0.0, 0.4));
+  const double rise = (2.0 - std::sqrt(4.0 - 4 * 4.9 * 0.1)) / (2 * 4.9);  // y = 0.1 going up
+  const double levels[] = {0.1};
+  const std::optional<double> up = path.first_crossing(levels, 0.0);
+  ASSERT_TRUE(up.has_value());
+  EXPECT_GE(*up, rise);
+  EXPECT_LE(*up - rise, 0.4 * StepPath::kCrossingBracket * 1.01);
+  EXPECT_GE(path.position(*up).y(), 0.1);  // the far side, or on the level
+  // The earliest of two levels, whatever their order.
+  const double two[] = {0.15, 0.05};
+  const double at_005 = (2.0 - std::sqrt(4.0 - 4 * 4.9 * 0.05)) / (2 * 4.9);
+  EXPECT_NEAR(*path.first_crossing(two, 0.0), at_005, 1e-11);
+  // The start on a level (within the skip), a level above the apex, none.
+  const double on_start[] = {1e-9};
+  EXPECT_FALSE(path.first_crossing(on_start, 1e-6).has_value());
+  const double above[] = {0.3};
+  EXPECT_FALSE(path.first_crossing(above, 0.0).has_value());
+  EXPECT_FALSE(path.first_crossing({}, 0.0).has_value());
 }
 
 }  // namespace

@@ -130,5 +130,54 @@ TEST(FlowProfile, FromScene) {
   EXPECT_THROW(FlowProfile{flow_profile_parameters(scene)}, InputError);
 }
 
+// The kinks are where the profile stops being smooth, and nowhere else:
+// between two kinks branch() does not change and sample(y, branch) is
+// sample(y) to the bit; at a kink u is continuous and the branch changes.
+void expect_kinks_delimit_the_branches(const FlowProfile& f, std::size_t expected_kinks) {
+  const auto kinks = f.kinks();
+  ASSERT_EQ(kinks.size(), expected_kinks);
+  EXPECT_TRUE(std::is_sorted(kinks.begin(), kinks.end()));
+  for (double y : kinks) {
+    const double dy = 1e-9 * std::max(1e-3, std::abs(y));
+    EXPECT_NE(f.branch(y - dy), f.branch(y + dy)) << y;
+    EXPECT_NEAR(f.velocity(y - dy), f.velocity(y + dy), 1e-6 * f.shear_velocity()) << y;
+  }
+  const double lo = f.zero_plane() - 1e-3, hi = f.zero_plane() + 0.2;
+  for (int k = 0; k <= 20000; ++k) {
+    const double y = lo + (hi - lo) * k / 20000.0;
+    const FlowSample plain = f.sample(y);
+    const FlowSample locked = f.sample(y, f.branch(y));
+    EXPECT_EQ(plain.velocity, locked.velocity) << y;
+    EXPECT_EQ(plain.shear, locked.shear) << y;
+    // A branch change between y and the next sample means a kink between.
+    const double next = lo + (hi - lo) * (k + 1) / 20000.0;
+    if (f.branch(y) != f.branch(next)) {
+      EXPECT_TRUE(std::any_of(kinks.begin(), kinks.end(),
+                              [&](double kink) { return kink > y && kink <= next; }))
+          << y;
+    }
+  }
+}
+
+TEST(FlowProfile, KinksDelimitTheBranches) {
+  const double y0 = 0.25e-3;
+  // Smooth (k_s+ = 1): the zero plane and the viscous-log join.
+  expect_kinks_delimit_the_branches(
+      FlowProfile(1.0 * kNu / kKs, kKs, y0, kKappa, kNu, WallLaw::Automatic), 2);
+  // Rough (k_s+ = 100): only the log law's zero z_r = k_s / 30.
+  const FlowProfile rough(100.0 * kNu / kKs, kKs, y0, kKappa, kNu, WallLaw::Automatic);
+  expect_kinks_delimit_the_branches(rough, 1);
+  EXPECT_NEAR(rough.kinks()[0], y0 + kKs / 30.0, kTight);
+  // Transitional at the default scene's k_s+ = 11.2: z_r and the two
+  // crossings of the viscous and log branches.
+  expect_kinks_delimit_the_branches(
+      FlowProfile(11.2 * kNu / kKs, kKs, y0, kKappa, kNu, WallLaw::Automatic), 3);
+  // A continued branch stays analytic past its end: the log law below z_r
+  // is negative, not zero.
+  const double below = rough.kinks()[0] - 1e-6;
+  EXPECT_LT(rough.sample(below, FlowBranch::Log).velocity, 0.0);
+  EXPECT_EQ(rough.sample(below).velocity, 0.0);
+}
+
 }  // namespace
 }  // namespace saltbed

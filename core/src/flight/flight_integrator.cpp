@@ -75,98 +75,87 @@ LockedStart locked_start(const FlightModel& model, double t, const FlightState& 
   return start;
 }
 
-// A fixed step of at most max_dt, cut at the first switch it crosses.
-template <class Step>
-FlightStep fixed_step_to_switch(const FlightModel& model, double t, double dt, double max_dt,
-                                std::uint64_t& cuts, bool& cut_here, const Step& take) {
-  const FlightStep trial = take(std::min(dt, max_dt));
-  const std::optional<double> cut = switch_cut(model, trial);
-  cut_here = cut.has_value();
-  if (!cut) return trial;
-  ++cuts;
-  return take(*cut - t);
-}
-
-// Explicit Euler: the paper's "iterative scheme", first order.
-class ExplicitEuler final : public FlightIntegrator {
+// The fixed-step methods: each gives one step of length h from the step's
+// start rate on the step's flow branches (step()); this base locks the
+// branches, takes the step, and takes it again to end on the first switch
+// level it crosses.
+class FixedStepIntegrator : public FlightIntegrator {
  public:
-  ExplicitEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
-  std::unique_ptr<FlightIntegrator> clone() const override {
-    return std::make_unique<ExplicitEuler>(*this);
-  }
-  double next_step() const override { return dt_; }
+  FixedStepIntegrator(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  double next_step() const final { return dt_; }
   FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
-                     const BassetHistory* history) override {
+                     const BassetHistory* history) final {
     const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
-    const FlightRate& r = start.rate;
-    const FlowLock* lock = start.get();
-    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
-      const FlightState s1 = unpack(pack(s) + h * pack(r));
-      return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
-    });
+    const FlightStep trial = step(t, std::min(dt_, max_dt), s, start.rate, history, start.get());
+    const std::optional<double> cut = switch_cut(model_, trial);
+    after_switch_ = cut.has_value();
+    if (!cut) return trial;
+    return step(t, *cut - t, s, start.rate, history, start.get());
   }
+
+ protected:
+  // One step of length h from (t, s), whose rate on the branches `lock` is r.
+  virtual FlightStep step(double t, double h, const FlightState& s, const FlightRate& r,
+                          const BassetHistory* history, const FlowLock* lock) const = 0;
+  const FlightModel& model_;
 
  private:
-  const FlightModel& model_;
   double dt_;
 };
 
-// Classical fourth-order Runge-Kutta, fixed step.
-class RungeKutta4 final : public FlightIntegrator {
+// Explicit Euler: the paper's "iterative scheme", first order.
+class ExplicitEuler final : public FixedStepIntegrator {
  public:
-  RungeKutta4(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  using FixedStepIntegrator::FixedStepIntegrator;
   std::unique_ptr<FlightIntegrator> clone() const override {
-    return std::make_unique<RungeKutta4>(*this);
-  }
-  double next_step() const override { return dt_; }
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
-                     const BassetHistory* history) override {
-    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
-    const FlightRate& r = start.rate;
-    const FlowLock* lock = start.get();
-    const Vector5 y = pack(s);
-    const Vector5 k1 = pack(r);
-    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
-      const Vector5 k2 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k1), history, lock));
-      const Vector5 k3 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k2), history, lock));
-      const Vector5 k4 = pack(model_.rate(t + h, unpack(y + h * k3), history, lock));
-      const FlightState s1 = unpack(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
-      return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
-    });
+    return std::make_unique<ExplicitEuler>(*this);
   }
 
  private:
-  const FlightModel& model_;
-  double dt_;
+  FlightStep step(double t, double h, const FlightState& s, const FlightRate& r,
+                  const BassetHistory* history, const FlowLock* lock) const override {
+    const FlightState s1 = unpack(pack(s) + h * pack(r));
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
+  }
+};
+
+// Classical fourth-order Runge-Kutta, fixed step.
+class RungeKutta4 final : public FixedStepIntegrator {
+ public:
+  using FixedStepIntegrator::FixedStepIntegrator;
+  std::unique_ptr<FlightIntegrator> clone() const override {
+    return std::make_unique<RungeKutta4>(*this);
+  }
+
+ private:
+  FlightStep step(double t, double h, const FlightState& s, const FlightRate& r,
+                  const BassetHistory* history, const FlowLock* lock) const override {
+    const Vector5 y = pack(s);
+    const Vector5 k1 = pack(r);
+    const Vector5 k2 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k1), history, lock));
+    const Vector5 k3 = pack(model_.rate(t + h / 2, unpack(y + h / 2 * k2), history, lock));
+    const Vector5 k4 = pack(model_.rate(t + h, unpack(y + h * k3), history, lock));
+    const FlightState s1 = unpack(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
+    return make_step(t, t + h, s, r, s1, model_.rate(t + h, s1, history, lock));
+  }
 };
 
 // Exponential (Euler) integrator: the drag acceleration, linearised as
 // (u_f - u) / tau_p, is integrated exactly over the step and the rest of
 // the acceleration is held constant (ETD1; Cox & Matthews 2002). Stable for
 // any step, so a 50 um grain (tau_p about 0.4 ms) can take 1 ms steps.
-class ExponentialEuler final : public FlightIntegrator {
+class ExponentialEuler final : public FixedStepIntegrator {
  public:
-  ExponentialEuler(const FlightModel& model, double dt) : model_(model), dt_(dt) {}
+  using FixedStepIntegrator::FixedStepIntegrator;
   std::unique_ptr<FlightIntegrator> clone() const override {
     return std::make_unique<ExponentialEuler>(*this);
   }
-  double next_step() const override { return dt_; }
-  FlightStep advance(double t, const FlightState& s, const FlightRate& r_in, double max_dt,
-                     const BassetHistory* history) override {
-    const LockedStart start = locked_start(model_, t, s, r_in, after_switch_, history);
-    const FlightRate& r = start.rate;
-    const FlowLock* lock = start.get();
-    const double tau = model_.response_time(s);
-    const Eigen::Vector2d u_f = model_.fluid_velocity(s.position);
-    return fixed_step_to_switch(model_, t, dt_, max_dt, switch_cuts_, after_switch_, [&](double h) {
-      return exponential_step(t, h, s, r, tau, u_f, history, lock);
-    });
-  }
 
  private:
-  FlightStep exponential_step(double t, double h, const FlightState& s, const FlightRate& r,
-                              double tau, const Eigen::Vector2d& u_f,
-                              const BassetHistory* history, const FlowLock* lock) const {
+  FlightStep step(double t, double h, const FlightState& s, const FlightRate& r,
+                  const BassetHistory* history, const FlowLock* lock) const override {
+    const double tau = model_.response_time(s);
+    const Eigen::Vector2d u_f = model_.fluid_velocity(s.position);
     FlightState s1 = s;
     if (!std::isfinite(tau) || h < kLinearLimit * tau) {
       // No drag, or a step so short that the exponential is linear.
@@ -189,8 +178,6 @@ class ExponentialEuler final : public FlightIntegrator {
   // Below this h / tau_p the exponential step is replaced by its Taylor
   // limit, where 1 - e^{-h/tau} would lose digits to cancellation.
   static constexpr double kLinearLimit = 1e-8;
-  const FlightModel& model_;
-  double dt_;
 };
 
 // Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer, Norsett & Wanner,
@@ -269,7 +256,6 @@ class DormandPrince final : public FlightIntegrator {
                 switch_cut(model_, make_step(t, t + h, s, r, s1, r1))) {
           cut_at_switch = true;
           max_dt = *cut - t;
-          ++switch_cuts_;
           continue;
         }
       }

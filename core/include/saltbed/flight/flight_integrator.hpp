@@ -33,13 +33,9 @@ class FlightIntegrator {
   virtual double next_step() const = 0;
   // Steps rejected by error control so far.
   std::uint64_t rejected_steps() const { return rejected_; }
-  // Trial steps taken again to end on a switch level (FlightModel::
-  // switch_levels()) so far.
-  std::uint64_t switch_cuts() const { return switch_cuts_; }
 
  protected:
   std::uint64_t rejected_ = 0;
-  std::uint64_t switch_cuts_ = 0;
   // The last step ended on a switch level: the next one starts on other
   // flow branches, so its start rate is evaluated again on them.
   bool after_switch_ = false;
