@@ -63,6 +63,9 @@ def main():
     if not (os.path.isfile(a.saltbed) and os.access(a.saltbed, os.X_OK)):
         print(f"compare_peer: --saltbed {a.saltbed!r} is not an executable file", file=sys.stderr)
         sys.exit(2)
+    if not a.out.strip():
+        print("compare_peer: --out must name a directory, got ''", file=sys.stderr)
+        sys.exit(2)
     saltbed_out = os.path.join(a.out, "saltbed")
     peer_out = os.path.join(a.out, "peer")
     scene = os.path.join(ROOT, "assets", "scenes", "default.toml")

@@ -582,13 +582,18 @@ def hop_statistics(rows):
 PROGRAM = os.path.basename(sys.argv[0]).removesuffix(".py")  # for the messages
 
 
+# saltbed's own bound on counts (kMaxTomlInteger, scene_schema.hpp): the
+# largest TOML integer, 2^63 - 1.
+MAX_COUNT = 9223372036854775807
+
+
 def integer(text, name, smallest):
-    """An integer option >= smallest, or exit 2 naming it (negative, zero,
-    NaN, inf and malformed text are all refused)."""
-    if re.fullmatch(r"\+?[0-9]+", text.strip()) and int(text) >= smallest:
+    """An integer option in [smallest, MAX_COUNT], or exit 2 naming it
+    (negative, zero, huge, NaN, inf and malformed text are all refused)."""
+    if re.fullmatch(r"\+?[0-9]+", text.strip()) and smallest <= int(text) <= MAX_COUNT:
         return int(text)
     what = "a positive integer" if smallest > 0 else "an integer >= 0"
-    print(f"{PROGRAM}: {name} must be {what}, got {text!r}", file=sys.stderr)
+    print(f"{PROGRAM}: {name} must be {what} up to {MAX_COUNT}, got {text!r}", file=sys.stderr)
     sys.exit(2)
 
 

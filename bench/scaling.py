@@ -54,11 +54,16 @@ def main():
     parser.add_argument("--out", help="working directory (default: a temporary one)")
     parser.add_argument("--quick", action="store_true", help="a tenth of the trajectories")
     args = parser.parse_args()
-    if not os.access(args.saltbed, os.X_OK):
+    if not (os.path.isfile(args.saltbed) and os.access(args.saltbed, os.X_OK)):
         fail("--saltbed", f"{args.saltbed!r} is not an executable file")
+    if args.out is not None and not args.out.strip():
+        fail("--out", "an empty directory name")
     scale = 10 if args.quick else 1
-    work = args.out or tempfile.mkdtemp(prefix="saltbed-scaling-")
-    os.makedirs(work, exist_ok=True)
+    work = args.out if args.out is not None else tempfile.mkdtemp(prefix="saltbed-scaling-")
+    try:
+        os.makedirs(work, exist_ok=True)
+    except OSError as error:
+        fail("--out", f"cannot make {work!r}: {error.strerror}")
     out = os.path.join(work, "run")
 
     # (what varies, trajectories, hops, threads): about 2 10^5 hops a row
