@@ -335,10 +335,10 @@ class ModelStability : public ::testing::TestWithParam<ModelCase> {
 
 TEST_P(ModelStability, StaysSound) {
   const ModelCase c = GetParam();
-  // A known fault, reproduced before the flight's switch levels existed
-  // (grazing.toml, sekine_kikkawa, seed 2, trajectory 16, hop 36): a grain
-  // that drops into a deep lattice pocket ends below the bed's floor as
-  // `invalid`. Skipped, not passed, until the lattice contact is fixed
+  // A known fault, older than the flight's switch levels: under Sekine &
+  // Kikkawa's lattice a grazing grain can end below the bed's floor as
+  // `invalid` (grazing.toml at its own seed: trajectory 0, hop 11).
+  // Skipped, not passed, until the lattice contact is fixed
   // (docs/known-faults.md).
   if (c.model == BedModel::SekineKikkawa && std::string(c.scene) == "grazing") {
     GTEST_SKIP() << "known fault: a grain below the floor of Sekine & Kikkawa's lattice";
