@@ -88,6 +88,7 @@ if(SALTBED_BUILD_CLI)
            -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_reliability_work
            -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes
            -DFUZZ_REGRESSIONS=${PROJECT_SOURCE_DIR}/fuzz/regressions
+           -DSALTBED_HAVE_VIEWER=${SALTBED_BUILD_VIEWER}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/reliability_cli_test.cmake)
   set_tests_properties(cli_reliability PROPERTIES TIMEOUT 300)
   # Every option of every command, from `saltbed list-options`, refuses each

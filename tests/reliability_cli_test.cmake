@@ -1,7 +1,8 @@
 # Regression tests of inputs that crashed or hung the command line: each is
 # refused with exit status 2 and a one-line message naming the option or
 # the file and field, well within the timeout. Run by ctest as
-#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> -DSCENES=<dir> -P reliability_cli_test.cmake
+#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> -DSCENES=<dir> [-DSALTBED_HAVE_VIEWER=ON]
+#         -P reliability_cli_test.cmake
 
 cmake_minimum_required(VERSION 3.25)  # modern policies: quoted if() arguments are strings
 
@@ -81,10 +82,9 @@ foreach(case "bed;--sigma-r;0.3;--particles;-5" "table1;--particles;-5" "table1;
 endforeach()
 
 # view --max-hops: in [1, 5 10^6] with its reason (it printed CLI11's
-# 309-digit range); only where the explorer is built.
-execute_process(COMMAND "${SALTBED}" view --help RESULT_VARIABLE view_built OUTPUT_QUIET
-                ERROR_QUIET)
-if(view_built EQUAL 0)
+# 309-digit range); only where the explorer is built (`saltbed view --help`
+# cannot tell: without the view command it prints the top-level help, exit 0).
+if(SALTBED_HAVE_VIEWER)
   foreach(hops 0 -1 5000001 1e3 x)
     run_saltbed(2 "view --max-hops ${hops}" view --max-hops ${hops} --headless)
     expect_match("view --max-hops ${hops} message" "^saltbed: --max-hops: must be a whole number in \\[1, 5000000\\]" "${ERR}")
