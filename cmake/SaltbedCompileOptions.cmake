@@ -14,10 +14,19 @@ if(SALTBED_WARNINGS_AS_ERRORS)
   target_compile_options(saltbed_compile_options INTERFACE -Werror)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer, the CI's second build
+# (docs/reliability.md). GCC's -fsanitize=undefined leaves out
+# float-cast-overflow (a double outside an integer's range converted to it),
+# so it is named. Every finding is fatal (-fno-sanitize-recover=all): UBSan
+# would otherwise print and go on, and the test would pass. -O1 -g whatever
+# the build type (they come after the build type's flags, so they win): the
+# level AddressSanitizer's documentation advises, with frame pointers and
+# line numbers for the reports' stacks.
 if(SALTBED_SANITIZE)
+  set(saltbed_sanitizers -fsanitize=address,undefined,float-cast-overflow)
   target_compile_options(saltbed_compile_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(saltbed_compile_options INTERFACE -fsanitize=address,undefined)
+    ${saltbed_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  target_link_options(saltbed_compile_options INTERFACE ${saltbed_sanitizers})
 endif()
 
 # The fuzz build (fuzz/): every target instrumented for libFuzzer's coverage
