@@ -17,6 +17,8 @@ option(SALTBED_BUILD_VIEWER "Build the ImGui explorer in viewer/ (needs ImGui, G
 option(SALTBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SALTBED_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SALTBED_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; ASan, UBSan, assertions)" OFF)
+set(SALTBED_TEST_SCALE "" CACHE STRING
+    "Share of their full size at which the long tests run, in [0.1, 1]; empty: 1, or 0.1 with SALTBED_SANITIZE")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

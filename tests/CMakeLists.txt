@@ -3,6 +3,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The share of their full size at which the long tests run
+# (tests/test_scale.hpp): SALTBED_TEST_SCALE, by default 1, and a tenth in
+# the sanitizer build.
+include(${PROJECT_SOURCE_DIR}/cmake/SaltbedTestScale.cmake)
+saltbed_test_scale(saltbed_test_scale "${SALTBED_TEST_SCALE}" "${SALTBED_SANITIZE}")
+if(NOT saltbed_test_scale EQUAL 1)
+  message(STATUS "saltbed: the long tests run at ${saltbed_test_scale} of their full size")
+endif()
+
 add_executable(saltbed_tests
   test_accuracy_study.cpp
   test_basset.cpp
@@ -58,7 +67,7 @@ add_executable(saltbed_stability_tests test_stability.cpp)
 target_link_libraries(saltbed_stability_tests PRIVATE saltbed::core saltbed::support saltbed::compile_options
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(saltbed_stability_tests PRIVATE
-  SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  SALTBED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" SALTBED_TEST_SCALE=${saltbed_test_scale})
 gtest_discover_tests(saltbed_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Golden-image tests of the figures (render module).
@@ -198,6 +207,11 @@ if(SALTBED_BUILD_VIEWER)
                          PROPERTIES RESOURCE_LOCK xvfb)
   endif()
 endif()
+
+# SALTBED_TEST_SCALE: a value outside [0.1, 1] stops the configuration by name.
+add_test(NAME test_scale_values COMMAND ${CMAKE_COMMAND}
+         -DMODULE=${PROJECT_SOURCE_DIR}/cmake/SaltbedTestScale.cmake
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/test_scale_check.cmake)
 
 # The engine's public headers include only core, each in its stage's folder.
 add_test(NAME core_header_layering COMMAND ${CMAKE_COMMAND}

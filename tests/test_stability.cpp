@@ -4,7 +4,8 @@
 // spreading NaN or infinity). Every scene must end with its expected
 // outcome, with finite values, no penetration of a bed sphere beyond
 // kMaxPenetrationRatio (located contacts), no energy gain at any impact,
-// and bounded work.
+// and bounded work. The long runs and the collision stages run at
+// test::kTestScale of their size (a tenth under the sanitizers).
 
 #include <gtest/gtest.h>
 
@@ -25,6 +26,7 @@
 #include "saltbed/scene/scene_flight.hpp"
 #include "saltbed/support/parallel.hpp"
 #include "saltbed/trajectory/saltation.hpp"
+#include "test_scale.hpp"
 
 namespace saltbed {
 namespace {
@@ -253,8 +255,15 @@ void expect_sound_impacts(const std::vector<CollisionRecord>& records) {
   EXPECT_EQ(bad, 0);
 }
 
+// The collision stages' descents, at the suite's scale.
+Scene collision_scene(const std::string& name) {
+  Scene scene = hard_scene(name);
+  scene.run.trajectories = test::scaled(scene.run.trajectories);
+  return scene;
+}
+
 TEST_F(Stability, CollisionAnglesNearNinetyDegrees) {
-  const std::vector<CollisionRecord> records = collision_stage(hard_scene("alpha_near_90"));
+  const std::vector<CollisionRecord> records = collision_stage(collision_scene("alpha_near_90"));
   expect_sound_impacts(records);
   double largest = 0.0;
   for (const CollisionRecord& c : records)
@@ -263,7 +272,8 @@ TEST_F(Stability, CollisionAnglesNearNinetyDegrees) {
 }
 
 TEST_F(Stability, NormalVelocityNearZero) {
-  const std::vector<CollisionRecord> records = collision_stage(hard_scene("vn_near_zero"));
+  const Scene full = hard_scene("vn_near_zero");
+  const std::vector<CollisionRecord> records = collision_stage(collision_scene("vn_near_zero"));
   expect_sound_impacts(records);
   int tiny = 0;
   double smallest = 1.0;
@@ -272,15 +282,29 @@ TEST_F(Stability, NormalVelocityNearZero) {
     tiny += ratio < 1e-2;
     smallest = std::min(smallest, ratio);
   }
-  EXPECT_GT(tiny, 0) << "smallest v_n / |v| " << smallest;
+  // One descent of the scene's 4000 meets the bed below 1 % of |v|: a
+  // reduced run is too small to expect it and checks its impacts'
+  // soundness only.
+  if (records.size() == full.run.trajectories) {
+    EXPECT_GT(tiny, 0) << "smallest v_n / |v| " << smallest;
+  }
+}
+
+// The long run at the suite's scale, in all and per trajectory: a
+// trajectory that never comes to rest runs its run.hops whatever total
+// the test asks for.
+Scene long_run_scene() {
+  Scene scene = hard_scene("long_run");
+  scene.run.hops = test::scaled(scene.run.hops);
+  return scene;
 }
 
 TEST_F(Stability, AMillionHopsWithoutDriftOrNaN) {
-  const Scene scene = hard_scene("long_run");
-  constexpr std::uint64_t kHops = 1000000;
+  const Scene scene = long_run_scene();
+  constexpr std::uint64_t kHops = test::scaled(1000000);
   const SaltationSetup setup(scene);
   // Trajectories in parallel, each with its own model and checker; hops
-  // counted until a million are done.
+  // counted until kHops (a million at full scale) are done.
   struct Part {
     Checker checker;
     std::uint64_t hops = 0;
@@ -383,15 +407,15 @@ INSTANTIATE_TEST_SUITE_P(RivalModels, ModelStability, ::testing::ValuesIn(model_
                                   model_case.param.scene;
                          });
 
-// The long run under each rival model: 10^5 hops (a tenth of the paper's
-// model's million, which dominates the suite's time) without NaN, energy
-// gain or drift between the halves.
+// The long run under each rival model: 10^5 hops at full scale (a tenth of
+// the paper's model's million, which dominates the suite's time) without
+// NaN, energy gain or drift between the halves.
 class ModelLongRun : public ModelStability {};
 
 TEST_P(ModelLongRun, AHundredThousandHopsWithoutDriftOrNaN) {
-  Scene scene = hard_scene("long_run");
+  Scene scene = long_run_scene();
   scene.bed_model.model = GetParam().model;
-  constexpr std::uint64_t kHops = 100000;
+  constexpr std::uint64_t kHops = test::scaled(100000);
   const SaltationSetup setup(scene);
   const FlightModel model(flight_parameters(scene));
   Checker checker(scene.particle.diameter, false);
