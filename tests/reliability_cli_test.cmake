@@ -51,6 +51,55 @@ file(WRITE "${WORK_DIR}/not_json/shard.json" "{\"shard\": 1, \"shards\": ")
 run_saltbed(2 "merge not json" merge --out out_not_json s0 not_json)
 expect_match("merge not json message" "^saltbed: merge: [^\n]*not_json/shard.json[^\n]*JSON[^\n]*\n$"
              "${ERR}")
+# merge: the rows of a shard's CSV files are input too. A trajectory index
+# or a count out of std::uint64_t's range (-1, 1e300) was read as a double
+# and converted (float-cast-overflow under UBSan); a field that is not a
+# number exited 1, the status of a failed disk. Each is refused with exit 2
+# naming the file, line and column.
+run_saltbed(0 "bed shard 0/2" run "${SCENES}/bed_only.toml" --trajectories 2 --hops 100 --shard 0/2
+            --out b0)
+run_saltbed(0 "bed shard 1/2" run "${SCENES}/bed_only.toml" --trajectories 2 --hops 100 --shard 1/2
+            --out b1)
+# bad_rows(<name> <shard> <csv> <column index 0 or 1> <value>): the shard
+# with that column of every row of the CSV file replaced.
+function(bad_rows name shard csv column value)
+  file(MAKE_DIRECTORY "${WORK_DIR}/${name}")
+  file(GLOB files "${WORK_DIR}/${shard}/*")
+  file(COPY ${files} DESTINATION "${WORK_DIR}/${name}")
+  file(READ "${WORK_DIR}/${shard}/${csv}" text)
+  if(column EQUAL 0)
+    string(REGEX REPLACE "\n[^,\n]*," "\n${value}," text "${text}")
+  else()
+    string(REGEX REPLACE "\n([^,\n]*),[^,\n]*," "\n\\1,${value}," text "${text}")
+  endif()
+  file(WRITE "${WORK_DIR}/${name}/${csv}" "${text}")
+endfunction()
+foreach(case "rows_minus_1;s1;hops.csv;0;trajectory;-1" "rows_huge;s1;hops.csv;0;trajectory;1e300"
+             "rows_fraction;s1;hops.csv;0;trajectory;2.5" "rows_nan;s1;hops.csv;0;trajectory;nan"
+             "rows_inf;s1;hops.csv;0;trajectory;inf" "rows_text;s1;hops.csv;0;trajectory;two"
+             "rows_2_64;s1;hops.csv;0;trajectory;18446744073709551616"
+             "rows_collision;s1;collisions.csv;0;trajectory;-1e300"
+             "rows_spheres;b1;beds.csv;1;spheres;-5" "rows_spheres_huge;b1;beds.csv;1;spheres;1e300")
+  list(GET case 0 name)
+  list(GET case 1 shard)
+  list(GET case 2 csv)
+  list(GET case 3 column)
+  list(GET case 4 column_name)
+  list(GET case 5 value)
+  bad_rows(${name} ${shard} ${csv} ${column} ${value})
+  string(REPLACE "1" "0" other ${shard})
+  run_saltbed(2 "merge ${name}" merge --out "out_${name}" ${other} ${name})
+  expect_match("merge ${name} message"
+               "^saltbed: [^\n]*${csv}:[0-9]+: ${column_name}: must be a whole number in \\[0, 2\\^64\\), got '${value}'\n$"
+               "${ERR}")
+endforeach()
+bad_rows(rows_empty s1 hops.csv 0 "")
+run_saltbed(2 "merge rows_empty" merge --out out_rows_empty s0 rows_empty)
+expect_match("merge rows_empty message" "hops.csv:[0-9]+: trajectory: must be a whole number[^\n]*got ''" "${ERR}")
+bad_rows(rows_not_a_number s1 hops.csv 1 x)
+run_saltbed(2 "merge not a number" merge --out out_rows_not_a_number s0 rows_not_a_number)
+expect_match("merge not a number message" "^saltbed: [^\n]*hops.csv:[0-9]+: hop: not a number: 'x'\n$"
+             "${ERR}")
 
 # section-study: an empty long bed (front() of an empty vector), and
 # descent angles that recursed without bound (nan, inf) or never ended

@@ -13,6 +13,7 @@
 
 #include "saltbed/ensemble/clustered_mean.hpp"
 #include "saltbed/ensemble/running_stats.hpp"
+#include "saltbed/error.hpp"
 #include "saltbed/io/output_file.hpp"
 #include "saltbed/support/angle_histogram.hpp"
 
@@ -89,34 +90,68 @@ std::vector<std::string_view> split(std::string_view line) {
   return fields;
 }
 
-double number(std::string_view field, const std::filesystem::path& file, std::uint64_t line) {
+// A field read back from a CSV file: where it is, for the messages. The
+// files are saltbed's own, but merge reads them from shard folders, where
+// they are input like any other.
+struct FieldPlace {
+  const std::filesystem::path& file;
+  std::uint64_t line;
+  std::string_view column;  // its header's name
+  std::string where() const {
+    return file.string() + ":" + std::to_string(line) + ": " + std::string(column);
+  }
+};
+
+double number(std::string_view field, const FieldPlace& place) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
   if (error != std::errc{} || end != field.data() + field.size()) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(line) + ": not a number: '" +
-                             std::string(field) + "'");
+    throw InputError(place.where() + ": not a number: '" + std::string(field) + "'");
   }
   return value;
 }
 
-// Calls row(fields, number_of) for every data row of a CSV file with
-// `columns` columns (the header is skipped); number_of(k) reads field k as a
-// number, naming the file and line if it is not one.
+// A trajectory index or a count, parsed as the integer it was written as:
+// read as a double and converted, a value outside std::uint64_t's range
+// (-1, 1e300) would be undefined behaviour, not merely a wrong number.
+std::uint64_t whole_number(std::string_view field, const FieldPlace& place) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (error != std::errc{} || end != field.data() + field.size()) {
+    throw InputError(place.where() + ": must be a whole number in [0, 2^64), got '" +
+                     std::string(field) + "'");
+  }
+  return value;
+}
+
+// Calls row(fields, number_of, whole_of) for every data row of a CSV file
+// with `columns` columns (the header is skipped); number_of(k) reads field
+// k as a number and whole_of(k) as a whole number >= 0, naming the file,
+// line and column if it is not one.
 template <typename Row>
 void for_each_row(const std::filesystem::path& file, std::size_t columns, Row&& row) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::string header;
+  std::getline(in, header);
+  const std::vector<std::string_view> names = split(header);
   std::string line;
-  std::getline(in, line);
   std::uint64_t line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
     const auto fields = split(line);
     if (fields.size() != columns) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(line_number) + ": expected " +
-                               std::to_string(columns) + " columns");
+      throw InputError(file.string() + ":" + std::to_string(line_number) + ": expected " +
+                       std::to_string(columns) + " columns");
     }
-    row(fields, [&](int k) { return number(fields[static_cast<std::size_t>(k)], file, line_number); });
+    const auto place = [&](int k) {
+      const auto column = static_cast<std::size_t>(k);
+      return FieldPlace{file, line_number,
+                        column < names.size() ? names[column] : std::string_view("?")};
+    };
+    const auto field = [&](int k) { return fields[static_cast<std::size_t>(k)]; };
+    row(fields, [&](int k) { return number(field(k), place(k)); },
+        [&](int k) { return whole_number(field(k), place(k)); });
   }
 }
 
@@ -201,7 +236,7 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
   std::array<std::uint64_t, kHopOutcomeCount> outcomes{};
   std::map<std::string, std::uint64_t> reasons;  // sorted: the same order in every run
   std::uint64_t rows = 0;
-  for_each_row(hops_csv, kHopColumns, [&](const auto& f, auto number_of) {
+  for_each_row(hops_csv, kHopColumns, [&](const auto& f, auto number_of, auto whole_of) {
     ++rows;
     int outcome = -1;
     for (int k = 0; k < kHopOutcomeCount; ++k) {
@@ -213,7 +248,7 @@ nlohmann::json summarize_hops(const std::filesystem::path& hops_csv, double diam
     // Hop 0 is the first descent from the start state, not a saltation
     // hop; hops that did not end in an impact have no length.
     if (number_of(kHopIndex) < 1.0 || outcome != static_cast<int>(HopOutcome::Impact)) return;
-    const auto trajectory = static_cast<std::uint64_t>(number_of(kHopTrajectory));
+    const std::uint64_t trajectory = whole_of(kHopTrajectory);
     length.add(trajectory, number_of(kHopLength));
     apex.add(trajectory, number_of(kHopApex));
     duration.add(trajectory, number_of(kHopDuration));
@@ -245,7 +280,7 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv,
   RunningStats rebound_vx, rebound_vy, reynolds;
   AngleHistogram alpha_histogram;
   std::uint64_t stick = 0, slip = 0, takeoff = 0;
-  for_each_row(collisions_csv, kCollisionColumns, [&](const auto& f, auto number_of) {
+  for_each_row(collisions_csv, kCollisionColumns, [&](const auto& f, auto number_of, auto whole_of) {
     rebound_vx.add(number_of(kCollisionVxAfter));
     rebound_vy.add(number_of(kCollisionVyAfter));
     reynolds.add(number_of(kCollisionReynolds));
@@ -255,7 +290,7 @@ nlohmann::json summarize_collisions(const std::filesystem::path& collisions_csv,
       return;
     }
     const double a = number_of(kCollisionAlpha);
-    alpha.add(static_cast<std::uint64_t>(number_of(kCollisionTrajectory)), a);
+    alpha.add(whole_of(kCollisionTrajectory), a);
     alpha_histogram.add(a);
     (f[kCollisionMode] == impact_mode_name(ImpactMode::Stick) ? stick : slip) += 1;
   });
@@ -300,14 +335,14 @@ nlohmann::json summarize_beds(const std::filesystem::path& beds_csv) {
   // l is estimated per bed (eq. 5); independent beds give its standard error.
   RunningStats l_over_d, radius, elevation_sd;
   std::uint64_t spheres = 0, draws = 0, rejected = 0, withdrawn = 0;
-  for_each_row(beds_csv, 10, [&](const auto&, auto number_of) {
-    spheres += static_cast<std::uint64_t>(number_of(1));
+  for_each_row(beds_csv, 10, [&](const auto&, auto number_of, auto whole_of) {
+    spheres += whole_of(1);
     l_over_d.add(number_of(2));
     radius.add(number_of(3));
     elevation_sd.add(number_of(6));
-    draws += static_cast<std::uint64_t>(number_of(7));
-    rejected += static_cast<std::uint64_t>(number_of(8));
-    withdrawn += static_cast<std::uint64_t>(number_of(9));
+    draws += whole_of(7);
+    rejected += whole_of(8);
+    withdrawn += whole_of(9);
   });
   return {{"beds", l_over_d.count()},
           {"spheres", spheres},
