@@ -8,10 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "saltbed/error.hpp"
 #include "saltbed/render/figures.hpp"
@@ -136,6 +139,71 @@ TEST(ImageCompare, ToleranceAndDiff) {
 TEST(Figures, UnknownNameIsAnError) {
   EXPECT_THROW(find_figure("fig99"), InputError);
   EXPECT_THROW(parse_image_format("gif"), InputError);
+}
+
+// Records a figure's texts and counts the points it draws that are not
+// finite (a degenerate axis range puts everything at NaN).
+class RecordingCanvas final : public Canvas {
+ public:
+  explicit RecordingCanvas(const Figure& figure) : width_(figure.width), height_(figure.height) {}
+  double width() const override { return width_; }
+  double height() const override { return height_; }
+  void page_path(const std::vector<Point>& points, bool, const Stroke*, const Color*) override {
+    for (const Point& p : points) check(p);
+  }
+  void page_ellipse(Point centre, double rx, double ry, const Stroke*, const Color*) override {
+    check(centre);
+    check({rx, ry});
+  }
+  void page_text(Point anchor, std::string_view text, const TextStyle&) override {
+    check(anchor);
+    texts.emplace_back(text);
+  }
+  Point text_size(std::string_view text, double size) const override {
+    return {0.5 * size * static_cast<double>(text.size()), size};
+  }
+  void push_clip(const Rect&) override {}
+  void pop_clip() override {}
+
+  int texts_containing(std::string_view part) const {
+    return static_cast<int>(std::count_if(texts.begin(), texts.end(), [&](const std::string& t) {
+      return t.find(part) != std::string::npos;
+    }));
+  }
+
+  std::vector<std::string> texts;
+  int non_finite = 0;
+
+ private:
+  void check(Point p) { non_finite += !std::isfinite(p.x) || !std::isfinite(p.y); }
+  double width_, height_;
+};
+
+// The statistics figure of scenes unlike the default. With no saltation
+// hop, and with Lee & Hsu's fixed take-off (every hop alike, and alpha 0
+// where it has none), its panels binned NaN into an int and took log10 of
+// a zero standard error (undefined: UBSan's float-cast-overflow stopped
+// `saltbed figures --scene`), and drew on an empty axis range at NaN.
+TEST(StatisticsFigure, ASceneWithoutSaltationHopsSaysSo) {
+  FigureContext context = default_context();
+  context.scene = load_scene(kAssets / "scenes" / "hard" / "suspension.toml");
+  RecordingCanvas canvas(find_figure("statistics"));
+  draw_statistics(canvas, context);
+  EXPECT_EQ(canvas.non_finite, 0);
+  EXPECT_EQ(canvas.texts_containing("no saltation hops"), 2);  // length and apex
+  EXPECT_EQ(canvas.texts_containing("no impact angles"), 1);
+  EXPECT_EQ(canvas.texts_containing("mean"), 0);
+}
+
+TEST(StatisticsFigure, HopsAllAlikeShowTheirMeanWithoutASpread) {
+  FigureContext context = default_context();
+  context.scene.bed_model.model = BedModel::LeeHsu;
+  RecordingCanvas canvas(find_figure("statistics"));
+  draw_statistics(canvas, context);
+  EXPECT_EQ(canvas.non_finite, 0);
+  EXPECT_EQ(canvas.texts_containing("mean"), 2);  // length and apex, each without a spread
+  EXPECT_EQ(canvas.texts_containing("\u00b1"), 0);
+  EXPECT_EQ(canvas.texts_containing("no impact angles"), 1);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -36,14 +37,16 @@ class Collector : public SaltationObserver {
     std::uint64_t trajectory = 0;
     double length = 0.0;  // m
     double apex = 0.0;    // m
-    double alpha = 0.0;   // rad
+    double alpha = 0.0;   // rad; NaN for an impact without contact geometry
   };
   std::vector<Hop> hops;
 
   void on_impact(const ImpactRecord& impact) override {
     last_trajectory_ = impact.trajectory;
     last_hop_ = impact.hop;
-    last_alpha_ = impact.collision.impact.geometry.alpha;
+    // A fixed take-off (Lee & Hsu) has no collision angle.
+    last_alpha_ = impact.collision.has_geometry() ? impact.collision.impact.geometry.alpha
+                                                  : std::numeric_limits<double>::quiet_NaN();
     has_impact_ = true;
   }
   void on_hop(const HopRecord& hop) override {
@@ -76,9 +79,25 @@ struct Panel {
   std::vector<std::uint64_t> trajectories;  // of each value, for its standard error
   double lo = 0.0, hi = 1.0;  // histogram range
   int bins = 24;
+  std::string none = "no saltation hops";  // shown when there are no values
 };
 
+// A panel without values (every grain suspended, or at rest after its
+// first descent; no impact angle under Lee & Hsu): its axes, and why they
+// are empty.
+void draw_empty_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
+  canvas.set_transform(Transform({panel.lo, 0.0, panel.hi, 1.0}, area, false));
+  draw_axes(canvas, {panel.title, 5, false}, {"", 4, false}, 8.0);
+  TextStyle style;
+  style.size = 8.0;
+  style.color = palette::kBed;
+  style.align = Align::Middle;
+  style.baseline = Baseline::Middle;
+  canvas.page_text({0.5 * (area.x0 + area.x1), 0.5 * (area.y0 + area.y1)}, panel.none, style);
+}
+
 void draw_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
+  if (panel.values.empty()) return draw_empty_panel(canvas, area, panel);
   const double width = (panel.hi - panel.lo) / panel.bins;
   std::vector<double> share(static_cast<std::size_t>(panel.bins), 0.0);
   // Hops of one trajectory are correlated: the mean's error is that over
@@ -87,8 +106,10 @@ void draw_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
   for (std::size_t k = 0; k < panel.values.size(); ++k) {
     const double v = panel.values[k];
     stats.add(panel.trajectories[k], v);
-    const int b = static_cast<int>(std::floor((v - panel.lo) / width));
-    if (b >= 0 && b < panel.bins) share[static_cast<std::size_t>(b)] += 1.0;
+    // The bin as a double first: converting a value far outside the range
+    // to int would be undefined.
+    const double b = std::floor((v - panel.lo) / width);
+    if (b >= 0.0 && b < panel.bins) share[static_cast<std::size_t>(b)] += 1.0;
   }
   const double n = static_cast<double>(panel.values.size());
   double top = 0.0;
@@ -114,11 +135,18 @@ void draw_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
 
   // mean +- 1 standard error over trajectories, with the precision the
   // error allows, in the headroom, on the side of the panel with more room.
+  // No spread to show (a single hop, or Lee & Hsu's fixed take-off, which
+  // repeats one hop): the mean alone.
   const double se = stats.standard_error();
-  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(se))), 0, 4);
   char text[128];
-  std::snprintf(text, sizeof text, "mean %s = %.*f \u00b1 %.*f%s", panel.symbol.c_str(), decimals,
-                mean, decimals, se, panel.unit.c_str());
+  if (se > 1e-9 * std::abs(mean) && std::isfinite(se)) {
+    const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(se))), 0, 4);
+    std::snprintf(text, sizeof text, "mean %s = %.*f \u00b1 %.*f%s", panel.symbol.c_str(), decimals,
+                  mean, decimals, se, panel.unit.c_str());
+  } else {
+    std::snprintf(text, sizeof text, "mean %s = %.3f%s", panel.symbol.c_str(), mean,
+                  panel.unit.c_str());
+  }
   TextStyle style;
   style.size = 8.0;
   style.color = palette::kGrain;
@@ -176,23 +204,30 @@ void draw_statistics(Canvas& canvas, const FigureContext& context) {
   const DiameterTransform in_d(scene.particle.diameter);  // lengths in D
   Panel length{"hop length  L / D", "L", "", {}, {}, 0.0, 1.0, 24};
   Panel apex{"apex height of the centre  y_max / D", "y_max", "", {}, {}, 0.0, 1.0, 24};
-  Panel angle{"impact angle  \u03b1 / deg", "\u03b1", "\u00b0", {}, {}, -90.0, 90.0, 24};
+  Panel angle{"impact angle  \u03b1 / deg", "\u03b1", "\u00b0", {}, {}, -90.0, 90.0, 24,
+              "no impact angles"};
   for (const Collector::Hop& h : collector.hops) {
     length.values.push_back(in_d.length(h.length));
     apex.values.push_back(in_d.length(h.apex));
-    angle.values.push_back(degrees(h.alpha));
-    for (Panel* p : {&length, &apex, &angle}) p->trajectories.push_back(h.trajectory);
+    for (Panel* p : {&length, &apex}) p->trajectories.push_back(h.trajectory);
+    if (!std::isnan(h.alpha)) {
+      angle.values.push_back(degrees(h.alpha));
+      angle.trajectories.push_back(h.trajectory);
+    }
   }
   // Ranges from the ensemble: from 0 (or below, when more than 0.5 % of the
   // values are negative) to a round number above the 99th percentile, so
   // that a few long hops do not squash the histogram.
+  // A range that would be empty (every value 0) stays [0, 1].
   const auto range = [](Panel& p) {
     if (p.values.empty()) return;
     std::vector<double> sorted = p.values;
     std::sort(sorted.begin(), sorted.end());
     const double q_hi = quantile(sorted, 0.99);
     const double q_lo = quantile(sorted, 0.005);
-    const double step = nice_ticks(0.0, q_hi - std::min(0.0, q_lo), 5)[1];
+    const std::vector<double> ticks = nice_ticks(0.0, q_hi - std::min(0.0, q_lo), 5);
+    if (ticks.size() < 2) return;
+    const double step = ticks[1];
     p.hi = std::ceil(q_hi / step) * step;
     p.lo = q_lo < 0.0 ? std::floor(q_lo / (0.5 * step)) * 0.5 * step : 0.0;
     // Bins a fifth of a tick step wide, a round width that can be stated.
@@ -206,6 +241,8 @@ void draw_statistics(Canvas& canvas, const FigureContext& context) {
     if (!sorted.empty()) {
       angle.lo = std::floor(quantile(sorted, 0.005) / 10.0) * 10.0;
       angle.hi = std::ceil(quantile(sorted, 0.995) / 10.0) * 10.0;
+      // Every angle the same multiple of 10 degrees: a 10-degree range.
+      if (angle.hi <= angle.lo) angle.hi = angle.lo + 10.0;
       // summary.json's 5-degree bins.
       angle.bins = static_cast<int>(std::lround((angle.hi - angle.lo) / 5.0));
     }
