@@ -208,6 +208,32 @@ if(SALTBED_BUILD_VIEWER)
   endif()
 endif()
 
+# The sanitizer build stops at each kind of error it exists for
+# (tests/sanitizer_probe.cpp): a test passes only on the sanitizer's report
+# and fails if the probe went on past the error.
+if(SALTBED_SANITIZE)
+  add_executable(saltbed_sanitizer_probe sanitizer_probe.cpp)
+  target_link_libraries(saltbed_sanitizer_probe PRIVATE saltbed::compile_options)
+  foreach(probe "signed-overflow;runtime error: signed integer overflow"
+                "float-cast-overflow;runtime error: 1e\\+300 is outside the range of representable values of type 'int'"
+                "misaligned-load;runtime error: load of misaligned address"
+                "heap-buffer-overflow;ERROR: AddressSanitizer: heap-buffer-overflow"
+                "use-after-free;ERROR: AddressSanitizer: heap-use-after-free"
+                "leak;ERROR: LeakSanitizer: detected memory leaks")
+    list(GET probe 0 name)
+    list(GET probe 1 report)
+    add_test(NAME sanitizer_stops_${name} COMMAND saltbed_sanitizer_probe ${name})
+    # A leak is reported at exit, after the line that says the probe ran.
+    if(name STREQUAL "leak")
+      set(went_on "")
+    else()
+      set(went_on "let ${name} through")
+    endif()
+    set_tests_properties(sanitizer_stops_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "${report}" FAIL_REGULAR_EXPRESSION "${went_on}")
+  endforeach()
+endif()
+
 # SALTBED_TEST_SCALE: a value outside [0.1, 1] stops the configuration by name.
 add_test(NAME test_scale_values COMMAND ${CMAKE_COMMAND}
          -DMODULE=${PROJECT_SOURCE_DIR}/cmake/SaltbedTestScale.cmake
