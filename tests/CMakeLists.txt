@@ -87,7 +87,7 @@ if(SALTBED_BUILD_CLI)
   add_test(NAME cli COMMAND ${CMAKE_COMMAND}
            -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_work
            -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes
-           -DSALTBED_HAVE_RENDER=${SALTBED_BUILD_RENDER}
+           -DSALTBED_HAVE_RENDER=${SALTBED_BUILD_RENDER} -DSALTBED_SANITIZE=${SALTBED_SANITIZE}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 endif()
 # Inputs that crashed or hung the command line, refused with exit status 2;

@@ -1,6 +1,6 @@
 # End-to-end tests of the saltbed command line: exit status, the one-line
 # error messages, and the output formats. Run by ctest as
-#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> -P cli_test.cmake
+#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> [-DSALTBED_SANITIZE=ON] -P cli_test.cmake
 
 cmake_minimum_required(VERSION 3.25)  # modern policies: quoted if() arguments are strings
 
@@ -311,7 +311,16 @@ if(NOT accuracy_count EQUAL 25)
   message(SEND_ERROR "accuracy --quick: ${accuracy_count} lines in accuracy.csv, expected 25")
   math(EXPR failures "${failures} + 1")
 endif()
-expect_match("accuracy output" "recommended: dormand_prince" "${OUT}")
+# The recommendation is the cheapest setting in measured time. Under the
+# sanitizers the times are the instrumentation's, whose ratios differ
+# (rk4 at 1e-3 came out cheaper than dormand_prince at 1e-4 in one run of
+# two): there a recommendation is expected, not which.
+if(SALTBED_SANITIZE)
+  expect_match("accuracy output" "recommended: [a-z_0-9]+ (step|tol) [0-9.e-]+ (located|end_of_step) "
+               "${OUT}")
+else()
+  expect_match("accuracy output" "recommended: dormand_prince" "${OUT}")
+endif()
 run_saltbed(2 "accuracy bad target" accuracy "${SCENES}/default.toml" --quick --target -1)
 run_saltbed(2 "accuracy on a bed scene" accuracy "${SCENES}/bed_only.toml" --quick)
 
