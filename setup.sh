@@ -2,8 +2,10 @@
 # saltbed set-up: installs the Debian packages listed in deps/debian-packages.txt
 # (only those missing; silent when all are present), builds, and then
 #   ./setup.sh run    runs the main job on the default scene
-#   ./setup.sh test   runs the test suite (what .ci/run calls)
+#   ./setup.sh test   runs the test suite, then again under the sanitizers
+#                     in build-asan, then the fuzz stage (what .ci/run calls)
 #   ./setup.sh build  only builds
+#   ./setup.sh sanitize  only the sanitizer stage (part of test)
 #   ./setup.sh fuzz   builds the libFuzzer targets (fuzz/) with clang in
 #                     build-fuzz/ and runs each for 10^5 executions (part of test)
 #   ./setup.sh peer   also installs deps/benchmark-packages.txt (python3-scipy)
@@ -53,6 +55,18 @@ fuzz() {
   fuzz/run.sh "$fuzz_dir" "${SALTBED_FUZZ_RUNS:-100000}"
 }
 
+# The sanitizer stage (docs/reliability.md): the engine, the command line,
+# the figures and their tests built with AddressSanitizer and UBSan, every
+# finding fatal, and run with the long tests at a tenth of their size. The
+# explorer is left out: Mesa's OSMesa and GLX drivers leak at exit.
+sanitizer_tests() {
+  local dir=build-asan
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DSALTBED_SANITIZE=ON \
+    -DSALTBED_WARNINGS_AS_ERRORS=ON -DSALTBED_BUILD_VIEWER=OFF -DSALTBED_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$dir" -j "$jobs"
+  UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+}
+
 case "$mode" in
   build)
     install_packages
@@ -70,7 +84,12 @@ case "$mode" in
     install_packages
     build
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    sanitizer_tests
     fuzz
+    ;;
+  sanitize)
+    install_packages
+    sanitizer_tests
     ;;
   fuzz)
     install_packages
@@ -87,7 +106,7 @@ case "$mode" in
       --out "$build_dir/runs/peer"
     ;;
   *)
-    echo "usage: ./setup.sh [build|run|test|fuzz|peer]" >&2
+    echo "usage: ./setup.sh [build|run|test|sanitize|fuzz|peer]" >&2
     exit 2
     ;;
 esac
