@@ -60,6 +60,9 @@ if(SALTBED_BUILD_CLI OR SALTBED_BUILD_VIEWER)
   target_link_libraries(saltbed_io_tests PRIVATE saltbed::io saltbed::compile_options
                         GTest::gtest GTest::gtest_main)
   gtest_discover_tests(saltbed_io_tests DISCOVERY_TIMEOUT 60)
+  # Re-describes an edited folder, for cli_reliability's edited shards.
+  add_executable(saltbed_reseal_manifest reseal_manifest.cpp)
+  target_link_libraries(saltbed_reseal_manifest PRIVATE saltbed::io saltbed::compile_options)
 endif()
 
 # The stability suite (assets/scenes/hard/), with floating-point traps on.
@@ -97,6 +100,7 @@ if(SALTBED_BUILD_CLI)
            -DSALTBED=$<TARGET_FILE:saltbed> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_reliability_work
            -DSCENES=${PROJECT_SOURCE_DIR}/assets/scenes
            -DFUZZ_REGRESSIONS=${PROJECT_SOURCE_DIR}/fuzz/regressions
+           -DRESEAL_MANIFEST=$<TARGET_FILE:saltbed_reseal_manifest>
            -DSALTBED_HAVE_VIEWER=${SALTBED_BUILD_VIEWER}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/reliability_cli_test.cmake)
   set_tests_properties(cli_reliability PROPERTIES TIMEOUT 300)

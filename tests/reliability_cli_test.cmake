@@ -1,7 +1,8 @@
 # Regression tests of inputs that crashed or hung the command line: each is
 # refused with exit status 2 and a one-line message naming the option or
 # the file and field, well within the timeout. Run by ctest as
-#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> -DSCENES=<dir> [-DSALTBED_HAVE_VIEWER=ON]
+#   cmake -DSALTBED=<program> -DWORK_DIR=<dir> -DSCENES=<dir> -DRESEAL_MANIFEST=<program>
+#         -DFUZZ_REGRESSIONS=<dir> [-DSALTBED_HAVE_VIEWER=ON]
 #         -P reliability_cli_test.cmake
 
 cmake_minimum_required(VERSION 3.25)  # modern policies: quoted if() arguments are strings
@@ -61,7 +62,8 @@ run_saltbed(0 "bed shard 0/2" run "${SCENES}/bed_only.toml" --trajectories 2 --h
 run_saltbed(0 "bed shard 1/2" run "${SCENES}/bed_only.toml" --trajectories 2 --hops 100 --shard 1/2
             --out b1)
 # bad_rows(<name> <shard> <csv> <column index 0 or 1> <value>): the shard
-# with that column of every row of the CSV file replaced.
+# with that column of every row of the CSV file replaced, and its manifest
+# written again to match, so that the rows' own checks are what refuse it.
 function(bad_rows name shard csv column value)
   file(MAKE_DIRECTORY "${WORK_DIR}/${name}")
   file(GLOB files "${WORK_DIR}/${shard}/*")
@@ -73,6 +75,10 @@ function(bad_rows name shard csv column value)
     string(REGEX REPLACE "\n([^,\n]*),[^,\n]*," "\n\\1,${value}," text "${text}")
   endif()
   file(WRITE "${WORK_DIR}/${name}/${csv}" "${text}")
+  execute_process(COMMAND "${RESEAL_MANIFEST}" "${WORK_DIR}/${name}" RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "could not reseal ${name}: ${status}")
+  endif()
 endfunction()
 foreach(case "rows_minus_1;s1;hops.csv;0;trajectory;-1" "rows_huge;s1;hops.csv;0;trajectory;1e300"
              "rows_fraction;s1;hops.csv;0;trajectory;2.5" "rows_nan;s1;hops.csv;0;trajectory;nan"

@@ -139,7 +139,8 @@ void draw_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
   // repeats one hop): the mean alone.
   const double se = stats.standard_error();
   char text[128];
-  if (se > 1e-9 * std::abs(mean) && std::isfinite(se)) {
+  const bool has_spread = se > 1e-9 * std::abs(mean) && std::isfinite(se);
+  if (has_spread) {
     const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(se))), 0, 4);
     std::snprintf(text, sizeof text, "mean %s = %.*f \u00b1 %.*f%s", panel.symbol.c_str(), decimals,
                   mean, decimals, se, panel.unit.c_str());
@@ -160,9 +161,9 @@ void draw_panel(Canvas& canvas, const Rect& area, const Panel& panel) {
   if (x - text_w < area.x0 + 3.0) x = area.x0 + 3.0 + text_w;
   canvas.page_text({x, area.y0 + 3.0}, text, style);
   // What the number and the bars are: the error over independent
-  // trajectories, and the bin width.
+  // trajectories (when there is one), and the bin width.
   char what[96];
-  std::snprintf(what, sizeof what, "\u00b1 1 s.e. by trajectory, bins %g%s",
+  std::snprintf(what, sizeof what, "%sbins %g%s", has_spread ? "\u00b1 1 s.e. by trajectory, " : "",
                 (panel.hi - panel.lo) / panel.bins, panel.unit.empty() ? " D" : panel.unit.c_str());
   TextStyle small_note = style;
   small_note.size = 7.0;
