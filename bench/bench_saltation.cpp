@@ -47,6 +47,32 @@ void BM_Hop(benchmark::State& state) {
 }
 BENCHMARK(BM_Hop)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
+// One 100-hop trajectory of the default scene with the Basset history on
+// (effects.basset = true: issue target 3e4 hops/s), Dormand-Prince at the
+// scene's tolerance. A fixed number of iterations, so that two builds
+// simulate the same trajectories.
+void BM_BassetHop(benchmark::State& state) {
+  saltbed::Scene scene = default_scene();
+  scene.effects.basset = true;
+  scene.run.hops = 100;
+  const saltbed::SaltationSetup setup(scene);
+  const saltbed::FlightModel model(setup.flight());
+  saltbed::SaltationObserver observer;
+  std::uint64_t hops = 0;
+  std::uint64_t evaluations = 0;
+  std::uint64_t trajectory = 0;
+  for (auto _ : state) {
+    const saltbed::TrajectoryResult result =
+        saltbed::simulate_trajectory(setup, model, trajectory++, observer);
+    hops += result.hops;
+    evaluations += result.evaluations;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(hops));
+  state.counters["evals_per_hop"] =
+      static_cast<double>(evaluations) / static_cast<double>(hops);
+}
+BENCHMARK(BM_BassetHop)->Iterations(100)->Unit(benchmark::kMillisecond);
+
 // One 100-hop trajectory of the default scene under each bed model
 // (bed_model.hpp), in all_bed_models() order: 0 the paper's, 1 Sekine &
 // Kikkawa, 2 Nino & Garcia, 3 Loukertchenko et al., 4 Lee & Hsu.
