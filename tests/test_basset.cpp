@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -121,6 +122,57 @@ TEST(Basset, ImpactAndFlightPartsCancel) {
   const double late = 0.5;
   const double with_both = h.integral(late, Eigen::Vector2d::Zero()).x();
   EXPECT_LT(std::abs(with_both), 0.01 * delta_u / std::sqrt(late));
+}
+
+// The tail's factors exp(-x) and -expm1(-x)/x are Taylor polynomials up to
+// kSeriesLimit: there they agree with the library's functions to rounding
+// (2 ulp, the polynomial's and the library's own rounding), and above it
+// they are those functions.
+TEST(Basset, SeriesFactorsAgreeWithTheLibraryToRounding) {
+  constexpr double kUlp = 2.220446049250313e-16;  // 2^-52
+  double worst_decay = 0.0, worst_mean = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    const double x = kSeriesLimit * i / 2000.0;  // 0 to twice the limit
+    worst_decay = std::max(worst_decay, std::abs(basset_decay(x) / std::exp(-x) - 1.0));
+    const double mean = x > 0.0 ? -std::expm1(-x) / x : 1.0;
+    worst_mean = std::max(worst_mean, std::abs(basset_segment_mean(x) / mean - 1.0));
+  }
+  EXPECT_LE(worst_decay, 2 * kUlp);
+  EXPECT_LE(worst_mean, 2 * kUlp);
+  EXPECT_EQ(basset_decay(0.0), 1.0);
+  EXPECT_EQ(basset_segment_mean(0.0), 1.0);
+  EXPECT_EQ(basset_decay(1.0), std::exp(-1.0));
+}
+
+// force() takes the slow modes by their running sums and the fast ones by
+// exp: as the time after the last commit crosses a mode's switch
+// (lambda_k tau = kSeriesLimit), the integral moves by its change in that
+// time only, with no jump from the switch beyond the rounding of the modes'
+// sums (measured up to 6e-14 of the integral). A mode counted twice or
+// left out at its switch fails this; the series' own accuracy is the test
+// above.
+TEST(Basset, TailHasNoJumpWhereAModeChangesFromSeriesToExp) {
+  const double window = 2e-3;
+  BassetHistory h = make(window);
+  h.reset(0.0, Eigen::Vector2d::Zero());
+  double t = 0.0;
+  for (int i = 1; i <= 400; ++i) {
+    t = i * 1e-4;
+    h.commit(t, Eigen::Vector2d(0.2 * std::sin(40.0 * t), 0.05 * std::cos(25.0 * t)));
+  }
+  const Eigen::Vector2d u = Eigen::Vector2d(0.2 * std::sin(40.0 * t), 0.05 * std::cos(25.0 * t));
+  const double tail_scale = h.integral(t, u).norm();
+  int switches = 0;
+  for (int k = 0; k < kTailModes; ++k) {
+    const double lambda = std::exp(kTailTopNode - (kTailModes - 1 - k) * kTailStep) / window;
+    const double tau = kSeriesLimit / lambda;  // the switch of mode k
+    if (tau > 1e-3) continue;                  // beyond a step
+    ++switches;
+    const double below = tau * (1.0 - 1e-12), above = tau * (1.0 + 1e-12);
+    const Eigen::Vector2d a = h.integral(t + below, u), b = h.integral(t + above, u);
+    EXPECT_LT((b - a).norm(), 5e-13 * tail_scale) << "mode " << k;
+  }
+  EXPECT_GE(switches, 10);
 }
 
 TEST(Basset, BadUse) {

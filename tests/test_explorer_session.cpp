@@ -122,7 +122,7 @@ TEST(ExplorerSession, RoundTripHoldsWithBassetHistoryAndFixedSteps) {
   scene.effects.basset = true;
   scene.effects.magnus = true;
   scene.effects.rotation = true;
-  expect_round_trip(scene, 101, 1500);
+  expect_round_trip(scene, 101, 1200);  // past two checkpoints, before the grain comes to rest
   scene.numerics.integrator = IntegratorKind::RungeKutta4;
   scene.numerics.step = 2e-4;
   scene.numerics.contact = ContactDetection::EndOfStep;

@@ -42,8 +42,21 @@
 // beyond that the tail decays faster than 1/sqrt(s), so history older than
 // ~1e6 T_w fades out (its contribution is below (variation of u_r) /
 // sqrt(1e6 T_w)).
-// Each mode of a folded linear segment is integrated exactly. Cost: one
-// sqrt per window point plus kTailModes exponentials per force().
+// Each mode of a folded linear segment is integrated exactly.
+//
+// Cost. The modes are referenced at the last committed time t_c, so a
+// force() at t = t_c + tau needs exp(-lambda_k tau) for each mode. For the
+// slow modes, where x = lambda_k tau <= kSeriesLimit, that factor is its
+// Taylor polynomial of degree kSeriesDegree, whose truncation error
+// x^4/4! <= 4.2e-18 is below half an ulp of 1 (1.1e-16): equal to exp to
+// rounding. Summed over the slow modes, the polynomial is one running sum
+// per power of tau, set at each commit, so that a force() costs one sqrt
+// per window point plus an exponential for each fast mode only (about 12
+// of 40 at the default scene's steps; none at tau = 0). Folding and
+// re-referencing use the same series, and -expm1(-x)/x its own
+// (sum of (-x)^n/(n+1)!, error x^4/5!). A degree of 7 up to x = 0.025
+// (error x^8/8! <= 3.8e-18) halves the fast modes but doubles the sums:
+// BM_BassetHop measured the two the same.
 
 #include <Eigen/Core>
 
@@ -56,6 +69,17 @@ namespace saltbed {
 inline constexpr int kTailModes = 40;
 inline constexpr double kTailStep = 0.75;
 inline constexpr double kTailTopNode = 3.6;  // y of the fastest mode: e^{-e^3.6} ~ 1e-16
+// x = lambda tau up to which exp(-x) is taken as its Taylor polynomial of
+// degree kSeriesDegree (error x^4/4! <= 4.2e-18, below rounding; above).
+inline constexpr int kSeriesDegree = 3;
+inline constexpr double kSeriesLimit = 1.0e-4;
+
+// exp(-x) for x >= 0 as the history evaluates it: up to kSeriesLimit its
+// Taylor polynomial of degree kSeriesDegree, above it std::exp.
+double basset_decay(double x);
+// -expm1(-x)/x for x >= 0 (1 at 0), the mean of exp(-lambda s) over a
+// segment of x = lambda L, by the same rule.
+double basset_segment_mean(double x);
 
 struct BassetOptions {
   // T_w (s), > 0: history younger than this is kept exactly. The flight
@@ -98,6 +122,10 @@ class BassetHistory {
   };
   void fold_old(double t_now);
   void push(double t, const Eigen::Vector2d& u);
+  // Moves the modes' reference time to t (>= t_ref_) and sets the slow
+  // modes' running sums for force() after it.
+  void rereference(double t);
+  void set_series_sums();
 
   BassetOptions options_;
   double prefactor_ = 0.0;
@@ -109,6 +137,9 @@ class BassetHistory {
   double weight_[kTailModes];
   Eigen::Vector2d mode_[kTailModes];
   bool tail_empty_ = true;
+  // series_[n][j] = sum over k < j of w_k M_k lambda_k^n / n!: the Taylor
+  // polynomial of the first j modes' exp(-lambda_k tau), one sum per power.
+  Eigen::Vector2d series_[kSeriesDegree + 1][kTailModes + 1];
 };
 
 }  // namespace saltbed
