@@ -271,6 +271,25 @@ TEST(FlightModel, BassetCoupling) {
   EXPECT_GT(expected.x(), 0.0);  // u_r growing in x: force along +x
 }
 
+// The window is the Stokes time of the default sand (0.044 s) but at most
+// kMaxBassetWindow for a coarse grain, and at most kBassetWindowSteps fixed
+// steps: a 3 mm grain's Stokes time is 1.6 s, 16 000 points at 1e-4 s.
+TEST(FlightModel, BassetWindowIsBounded) {
+  Scene scene = sand_scene();
+  scene.effects.basset = true;
+  const FlightModel sand(flight_parameters(scene));
+  ASSERT_LT(sand.stokes_response_time(), kMaxBassetWindow);
+  EXPECT_EQ(sand.make_basset_history()->options().window, sand.stokes_response_time());
+  EXPECT_EQ(sand.make_basset_history(1e-4)->options().window, kBassetWindowSteps * 1e-4);
+  EXPECT_EQ(sand.make_basset_history(1.0)->options().window, sand.stokes_response_time());
+
+  scene.particle.diameter = 3e-3;
+  const FlightModel gravel(flight_parameters(scene));
+  EXPECT_GT(gravel.stokes_response_time(), 1.0);
+  EXPECT_EQ(gravel.make_basset_history()->options().window, kMaxBassetWindow);
+  EXPECT_EQ(gravel.make_basset_history(2e-5)->options().window, kBassetWindowSteps * 2e-5);
+}
+
 TEST(FlightModel, BadInput) {
   Scene scene = sand_scene();
   scene.particle.density = 999.0;

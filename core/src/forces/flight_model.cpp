@@ -276,10 +276,10 @@ Eigen::Vector2d FlightModel::fluid_velocity(const Eigen::Vector2d& position) con
   return {flow_.velocity(position.y()), 0.0};
 }
 
-std::unique_ptr<BassetHistory> FlightModel::make_basset_history() const {
+std::unique_ptr<BassetHistory> FlightModel::make_basset_history(double fixed_step) const {
   if (!effects_.basset) return nullptr;
   BassetOptions options;
-  options.window = stokes_time_;
+  options.window = std::min({stokes_time_, kMaxBassetWindow, kBassetWindowSteps * fixed_step});
   return std::make_unique<BassetHistory>(diameter_, rho_, nu_, options);
 }
 

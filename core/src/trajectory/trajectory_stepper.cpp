@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -38,6 +39,14 @@ class EvaluationMeter {
   std::uint64_t before_;
 };
 
+// The fixed step of the scene's integrator (s), +inf for Dormand-Prince's
+// adaptive steps: bounds the Basset window (basset.hpp).
+double fixed_step_of(const NumericsParameters& numerics) {
+  return numerics.integrator == IntegratorKind::DormandPrince
+             ? std::numeric_limits<double>::infinity()
+             : numerics.step;
+}
+
 }  // namespace
 
 TrajectoryStepper::TrajectoryStepper(const SaltationSetup& setup, const FlightModel& model,
@@ -50,7 +59,7 @@ TrajectoryStepper::TrajectoryStepper(const SaltationSetup& setup, const FlightMo
   const Scene& scene = setup.scene();
   integrator_ = make_integrator(scene.numerics, model, scene.particle.diameter,
                                 model.shear_velocity());
-  history_ = model.make_basset_history();
+  history_ = model.make_basset_history(fixed_step_of(scene.numerics));
   state_.position = Eigen::Vector2d(0.0, start_height_of(scene));
   state_.velocity = scene.run.start.velocity;
   state_.omega = scene.run.start.omega;
@@ -121,7 +130,7 @@ void TrajectoryStepper::rebind(const SaltationSetup& setup, const FlightModel& m
                                 model.shear_velocity());
   // The history force restarts: its memory of the earlier hops belongs to
   // the old scene's fluid.
-  history_ = model.make_basset_history();
+  history_ = model.make_basset_history(fixed_step_of(scene.numerics));
   EvaluationMeter meter(model, hop_.evaluations);
   if (history_) history_->reset(t_, model.fluid_velocity(state_.position) - state_.velocity);
   rate_ = model.rate(t_, state_, history_.get());

@@ -81,6 +81,19 @@ double basset_decay(double x);
 // segment of x = lambda L, by the same rule.
 double basset_segment_mean(double x);
 
+// The window T_w is a choice of cost, not of physics: the tail is accurate
+// (kernel error below 1e-5) for every s >= T_w. The flight model takes the
+// Stokes response time, which grows as D^2 (0.044 s for 0.5 mm sand,
+// 1.6 s for 3 mm gravel), so that a coarse grain kept thousands of points
+// a force() at small fixed steps (a 1.8 mm grain at 2e-5 s steps: 27 000).
+// It is bounded by both:
+// kMaxBassetWindow (s): just above the Stokes time of the default sand, so
+// that its runs keep their window;
+inline constexpr double kMaxBassetWindow = 0.05;
+// kBassetWindowSteps: with a fixed step h, at most this many steps of
+// history in the window (T_w <= 256 h).
+inline constexpr double kBassetWindowSteps = 256.0;
+
 struct BassetOptions {
   // T_w (s), > 0: history younger than this is kept exactly. The flight
   // model uses its Stokes drag response time (see FlightModel).

@@ -65,6 +65,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -178,9 +179,12 @@ class FlightModel {
   static constexpr double kSwitchSkipRatio = 1e-6;
   std::uint64_t evaluations() const { return evaluations_; }
 
-  // A Basset history for this grain and fluid, window = the Stokes response
-  // time, or nullptr when effects.basset is off (nothing allocated).
-  std::unique_ptr<BassetHistory> make_basset_history() const;
+  // A Basset history for this grain and fluid, or nullptr when
+  // effects.basset is off (nothing allocated). Its window is the Stokes
+  // response time, at most kMaxBassetWindow and kBassetWindowSteps times
+  // `fixed_step` (s; +inf for an adaptive integrator).
+  std::unique_ptr<BassetHistory> make_basset_history(
+      double fixed_step = std::numeric_limits<double>::infinity()) const;
 
   // Masses (kg): rho_s V, and rho_s V + C_M' rho V (translation).
   double mass() const { return mass_; }
