@@ -12,7 +12,8 @@ effects, the drag law, the integrator and its tolerance. Every run must
 exit 0, its folder must pass `saltbed verify`, and no field of hops.csv or
 collisions.csv may be NaN or infinite. The sweep prints the hops, the
 outcomes and every failure with the --set options that reproduce it, and
-exits 1 if there was one.
+exits 1 if there was one. The reasons are those of hops that ended
+neither in an impact nor at rest (summary.json's "reasons").
 """
 
 import argparse
@@ -90,14 +91,17 @@ def main():
     parser.add_argument("--trajectories", type=int, default=8)
     parser.add_argument("--hops", type=int, default=25)
     args = parser.parse_args()
-    for name in ("runs", "trajectories", "hops"):
-        if getattr(args, name) < 1:
-            parser.error(f"--{name} must be at least 1")
+    # Upper bounds: 10^6 runs take about two and a half days at the measured
+    # 0.22 s a run; a run's own counts are bounded by saltbed itself.
+    for name, most in (("runs", 10**6), ("trajectories", 10**9), ("hops", 10**9)):
+        if not 1 <= getattr(args, name) <= most:
+            parser.error(f"--{name} must be in [1, {most}]")
     if not os.access(args.saltbed, os.X_OK):
         parser.error(f"--saltbed: {args.saltbed} is not an executable")
 
     rng = random.Random(args.seed)
     outcomes = {}
+    reasons = {}  # of the hops that ended neither in an impact nor at rest
     hops = 0
     failures = []
     durations = []  # (seconds, run, values)
@@ -127,6 +131,8 @@ def main():
             for outcome, count in summary["statistics"]["outcomes"].items():
                 outcomes[outcome] = outcomes.get(outcome, 0) + count
                 hops += count
+            for reason, count in summary["statistics"]["reasons"].items():
+                reasons[reason] = reasons.get(reason, 0) + count
             subprocess.run(["rm", "-rf", out], check=True)
     seconds = time.monotonic() - started
 
@@ -136,6 +142,10 @@ def main():
     print("|---|---|")
     for outcome in sorted(outcomes):
         print(f"| {outcome} | {outcomes[outcome]} |")
+    print("| reason | hops |")
+    print("|---|---|")
+    for reason in sorted(reasons):
+        print(f"| {reason} | {reasons[reason]} |")
     durations.sort(key=lambda d: d[0], reverse=True)
     print("slowest runs:")
     for seconds_of_run, k, values in durations[:3]:

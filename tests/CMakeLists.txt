@@ -115,6 +115,12 @@ if(SALTBED_BUILD_CLI)
            $<TARGET_FILE:saltbed> ${PROJECT_SOURCE_DIR}/assets/scenes
            ${CMAKE_CURRENT_BINARY_DIR}/cli_signals_work)
   set_tests_properties(cli_signals PROPERTIES TIMEOUT 60)
+  # A seed gives the same bytes on 1 and 2 threads, in every seeded-output
+  # configuration (docs/reliability.md, determinism).
+  add_test(NAME cli_thread_count COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/thread_count_test.sh
+           $<TARGET_FILE:saltbed> ${PROJECT_SOURCE_DIR}/assets/scenes
+           ${CMAKE_CURRENT_BINARY_DIR}/cli_thread_count_work)
+  set_tests_properties(cli_thread_count PROPERTIES TIMEOUT 600)
   # Output folders whole or not at all: file-size limits, a full disk,
   # SIGKILL during runs and merges, broken shards (docs/reliability.md).
   add_test(NAME cli_atomic_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atomic_output_test.sh
