@@ -19,16 +19,9 @@ saltbed::Scene default_scene() {
   return saltbed::load_scene(SALTBED_ASSETS_DIR "/scenes/default.toml");
 }
 
-// Argument: 0 Dormand-Prince (the scene's tolerance, 1e-7), 1 RK4, 2 explicit Euler,
-// 3 exponential Euler (fixed steps of 1e-4 s).
-void BM_Hop(benchmark::State& state) {
-  saltbed::Scene scene = default_scene();
-  constexpr saltbed::IntegratorKind kKinds[] = {
-      saltbed::IntegratorKind::DormandPrince, saltbed::IntegratorKind::RungeKutta4,
-      saltbed::IntegratorKind::ExplicitEuler, saltbed::IntegratorKind::ExponentialEuler};
-  scene.numerics.integrator = kKinds[state.range(0)];
-  scene.numerics.step = 1e-4;
-  scene.run.hops = 100;
+// Simulates one trajectory of `scene` per iteration (trajectory 0, 1, ...)
+// and reports hops per second and force evaluations per hop.
+void run_trajectories(benchmark::State& state, const saltbed::Scene& scene) {
   const saltbed::SaltationSetup setup(scene);
   const saltbed::FlightModel model(setup.flight());
   saltbed::SaltationObserver observer;
@@ -45,6 +38,19 @@ void BM_Hop(benchmark::State& state) {
   state.counters["evals_per_hop"] =
       static_cast<double>(evaluations) / static_cast<double>(hops);
 }
+
+// Argument: 0 Dormand-Prince (the scene's tolerance, 1e-5), 1 RK4, 2 explicit Euler,
+// 3 exponential Euler (fixed steps of 1e-4 s).
+void BM_Hop(benchmark::State& state) {
+  saltbed::Scene scene = default_scene();
+  constexpr saltbed::IntegratorKind kKinds[] = {
+      saltbed::IntegratorKind::DormandPrince, saltbed::IntegratorKind::RungeKutta4,
+      saltbed::IntegratorKind::ExplicitEuler, saltbed::IntegratorKind::ExponentialEuler};
+  scene.numerics.integrator = kKinds[state.range(0)];
+  scene.numerics.step = 1e-4;
+  scene.run.hops = 100;
+  run_trajectories(state, scene);
+}
 BENCHMARK(BM_Hop)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 // One 100-hop trajectory of the default scene with the Basset history on
@@ -55,21 +61,7 @@ void BM_BassetHop(benchmark::State& state) {
   saltbed::Scene scene = default_scene();
   scene.effects.basset = true;
   scene.run.hops = 100;
-  const saltbed::SaltationSetup setup(scene);
-  const saltbed::FlightModel model(setup.flight());
-  saltbed::SaltationObserver observer;
-  std::uint64_t hops = 0;
-  std::uint64_t evaluations = 0;
-  std::uint64_t trajectory = 0;
-  for (auto _ : state) {
-    const saltbed::TrajectoryResult result =
-        saltbed::simulate_trajectory(setup, model, trajectory++, observer);
-    hops += result.hops;
-    evaluations += result.evaluations;
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(hops));
-  state.counters["evals_per_hop"] =
-      static_cast<double>(evaluations) / static_cast<double>(hops);
+  run_trajectories(state, scene);
 }
 BENCHMARK(BM_BassetHop)->Iterations(100)->Unit(benchmark::kMillisecond);
 
