@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "saltbed/error.hpp"
+#include "saltbed/scene/descriptors.hpp"
 #include "saltbed/scene/scene_flight.hpp"
 
 namespace saltbed {
@@ -39,12 +40,11 @@ class EvaluationMeter {
   std::uint64_t before_;
 };
 
-// The fixed step of the scene's integrator (s), +inf for Dormand-Prince's
-// adaptive steps: bounds the Basset window (basset.hpp).
+// The fixed step of the scene's integrator (s), +inf for an adaptive one:
+// bounds the Basset window (basset.hpp).
 double fixed_step_of(const NumericsParameters& numerics) {
-  return numerics.integrator == IntegratorKind::DormandPrince
-             ? std::numeric_limits<double>::infinity()
-             : numerics.step;
+  return is_adaptive(numerics.integrator) ? std::numeric_limits<double>::infinity()
+                                          : numerics.step;
 }
 
 }  // namespace
